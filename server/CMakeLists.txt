@@ -1,10 +1,20 @@
 # Adapters from the core to the outside. No simulation logic here.
 
-# velos_server: DDS publishing of a session.
+# velos_session: a session without its transport: the host that applies inputs between ticks,
+# and its recording. What the live server and a replay both run.
+add_library(velos_session STATIC)
+target_sources(velos_session PRIVATE session/SessionHost.cpp recorder/SessionRecording.cpp)
+target_include_directories(velos_session PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(velos_session PUBLIC velos_common velos_idl PRIVATE SQLite::SQLite3)
+velos_warnings(velos_session)
+
+# velos_server: the session on DDS: what it reads, what it publishes, the live loop, the replay.
 add_library(velos_server STATIC)
-target_sources(velos_server PRIVATE dds/SessionPublisher.cpp dds/WireConvert.cpp)
+target_sources(velos_server PRIVATE
+  dds/InputIntake.cpp dds/SessionPublisher.cpp dds/WireConvert.cpp
+  session/LiveSession.cpp session/Replay.cpp)
 target_include_directories(velos_server PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(velos_server PUBLIC velos_common velos_dds)
+target_link_libraries(velos_server PUBLIC velos_session velos_dds)
 velos_warnings(velos_server)
 
 # velos_sim_host: in-process runs and batches, their files, the SQLite recorder, the report.

@@ -37,12 +37,14 @@ include(unit/demographics/tests.cmake OPTIONAL)
 velos_test(test_idl unit SOURCES unit/idl/TestWireTypes.cpp LIBS velos_idl)
 velos_test(test_server unit SOURCES unit/server/TestWireConvert.cpp LIBS velos_server)
 velos_test(test_client unit SOURCES unit/client/TestSessionView.cpp LIBS velos_client)
+velos_test(test_client_script unit SOURCES unit/client/TestScript.cpp LIBS velos_client velos_common)
 
 velos_test(test_integration integration TIMEOUT 240
   SOURCES integration/TestServerClientSession.cpp integration/TestCommandLine.cpp
           integration/TestVelosMotionCli.cpp integration/TestCrowdNavigation.cpp integration/TestVelosSimBatch.cpp
   LIBS velos_common nlohmann_json::nlohmann_json)
 add_dependencies(test_integration velos-sim velos-server velos-client velos-motion)
+velos_test(test_discovery integration TIMEOUT 120 SOURCES integration/TestDiscoveryServer.cpp LIBS velos_dds)
 
 velos_test(test_verification verification TIMEOUT 300
   SOURCES verification/ship/TestAnalyticMotion.cpp verification/ship/TestMiiRate.cpp

@@ -1,10 +1,16 @@
-// velos-client: a headless client that joins a session on this host and follows it.
+// velos-client: a headless client. Joins a session on this host with a role, runs a script
+// against it (for CI) or follows it, and prints a JSON summary line at the end.
 #include <chrono>
 #include <cstdio>
+#include <fstream>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
-#include "client/session/SessionView.hpp"
+#include "client/script/Script.hpp"
+#include "client/script/ScriptRunner.hpp"
+#include "client/session/ScriptedSession.hpp"
+#include "client/session/SessionClient.hpp"
 #include "common/app/CliMain.hpp"
 
 using namespace velos;
@@ -17,8 +23,12 @@ struct Options {
   std::string name{"observer"};
   std::string role{"observer"};
   std::string transport{"shm"};
+  std::string script;
+  std::string frames_out;
   bool follow{false};
+  bool reliable{false};
   double timeout{120.0};
+  double join_timeout{10.0};
 };
 
 const char* status_name(SessionStatus s) {
@@ -31,78 +41,137 @@ const char* status_name(SessionStatus s) {
   return "unknown";
 }
 
-void print_follow_line(const client::SessionView& v) {
-  const auto& f = *v.frame();
-  std::size_t moving = 0, arrived = 0;
-  for (const auto& a : f.agents()) {
+void print_follow_line(const client::SessionView& v, const client::WholeFrame& f) {
+  std::size_t moving = 0, arrived = 0, mii = 0, avatars = 0;
+  for (const auto& a : f.agents) {
+    if (a.flags() & 1) {
+      ++avatars;
+      continue;
+    }
     moving += a.status() == 2;
+    mii += a.status() == 3;
     arrived += a.status() == 4;
   }
-  std::printf("t=%.1fs tick=%llu agents=%zu moving=%zu arrived=%zu\n", f.sim_time(),
-              static_cast<unsigned long long>(f.tick()), f.agents().size(), moving, arrived);
+  const auto& s = v.session();
+  std::printf("t=%.1fs tick=%llu %s agents=%zu moving=%zu mii=%zu arrived=%zu avatars=%zu participants=%zu\n", f.sim_time,
+              static_cast<unsigned long long>(f.tick), s ? status_name(s->status()) : "?", f.agents.size() - avatars, moving,
+              mii, arrived, avatars, s ? s->participants().size() : std::size_t{0});
   std::fflush(stdout);
 }
 
-int follow(const Options& o) {
+int run(const Options& o) {
+  Role role{};
+  client::parse_role(o.role, role);
+  std::optional<client::script::Script> script;
+  if (!o.script.empty()) script = client::script::load_script(o.script);  // bad script: status 2, before joining
+
   transport::ParticipantOptions po;
   po.domain = o.domain;
   po.name = o.name;
   transport::parse_transport(o.transport, po.transport);
   transport::Participant participant(po);
-  client::SessionView view(participant);
+  client::ViewOptions vo;
+  vo.reliable_frames = o.reliable;
+  client::SessionClient client(participant, vo);
 
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                           std::chrono::duration<double>(o.timeout));
+  std::unique_ptr<std::ofstream> frames_csv;
+  if (!o.frames_out.empty()) {
+    frames_csv = std::make_unique<std::ofstream>(o.frames_out);
+    if (!*frames_csv) throw std::runtime_error("cannot write " + o.frames_out);
+    *frames_csv << "tick,t,agent,deck,x,y,vx,vy,status,flags\n";
+  }
   auto next_line = Clock::now();
-  while (!view.finished() && Clock::now() < deadline) {
-    view.wait_and_poll(std::chrono::milliseconds(50));
-    if (o.follow && view.frame() && Clock::now() >= next_line) {
-      print_follow_line(view);
+  client.view().on_frame = [&](const client::WholeFrame& f) {
+    if (frames_csv) {
+      char buf[160];
+      for (const auto& a : f.agents) {
+        // %.9g: a float printed so that reading it back gives the same float.
+        std::snprintf(buf, sizeof buf, "%llu,%.17g,%u,%u,%.9g,%.9g,%.9g,%.9g,%u,%u\n", static_cast<unsigned long long>(f.tick),
+                      f.sim_time, a.id(), a.deck(), a.x(), a.y(), a.vx(), a.vy(), a.status(), a.flags());
+        *frames_csv << buf;
+      }
+    }
+    if (o.follow && Clock::now() >= next_line) {
+      print_follow_line(client.view(), f);
       next_line = Clock::now() + std::chrono::seconds(1);
     }
+  };
+
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.timeout));
+  if (!client.join(o.name, role, std::chrono::milliseconds(static_cast<long>(o.join_timeout * 1000)))) {
+    std::fprintf(stderr, "velos-client: cannot join on domain %u: %s\n", o.domain, client.failure().c_str());
+    return app::kExitFailure;
   }
-  view.poll();
+  std::fprintf(stderr, "velos-client: joined as participant %u (%s)%s\n", client.participant_id(), o.role.c_str(),
+               client.avatar() >= 0 ? (", avatar agent " + std::to_string(client.avatar())).c_str() : "");
+
+  int status = app::kExitOk;
+  std::string message;
+  if (script) {
+    client::ScriptedSession session(client);
+    const auto result = client::script::run_script(*script, session, deadline,
+                                                   [](const std::string& line) { std::fprintf(stderr, "velos-client: %s\n", line.c_str()); });
+    if (!result.ok) {
+      status = app::kExitFailure;
+      message = result.message;
+      std::fprintf(stderr, "velos-client: %s\n", result.message.c_str());
+    }
+  } else {
+    while (!client.view().finished() && Clock::now() < deadline) client.wait_and_poll(std::chrono::milliseconds(50));
+    if (!client.view().finished()) {
+      status = app::kExitFailure;
+      message = "the session did not finish within the timeout";
+      std::fprintf(stderr, "velos-client: %s (%.1f s)\n", message.c_str(), o.timeout);
+    }
+  }
+  client.poll();
+  if (!client.view().finished()) client.leave();
+  if (frames_csv) frames_csv->flush();
 
   nlohmann::ordered_json j;
   j["name"] = o.name;
   j["role"] = o.role;
   j["domain"] = o.domain;
-  j["frames"] = view.frames_received();
-  if (view.session()) {
-    const SessionInfo& s = *view.session();
-    j["scene"] = s.scene();
-    j["status"] = status_name(s.status());
-    j["final_tick"] = s.tick();
-    j["sim_time_s"] = s.sim_time();
-    j["agents"] = s.agents();
-    j["arrived"] = s.arrived();
+  j["participant"] = client.participant_id();
+  j["frames"] = client.view().frames_received();
+  j["frames_missed"] = client.view().frames().missed();
+  j["events"] = client.view().events_received();
+  j["rejected"] = client.rejections();
+  if (!client.last_rejection().empty()) j["last_rejection"] = client.last_rejection();
+  if (const auto& s = client.view().session()) {
+    j["scene"] = s->scene();
+    j["status"] = status_name(s->status());
+    j["final_tick"] = s->tick();
+    j["sim_time_s"] = s->sim_time();
+    j["agents"] = s->agents();
+    j["arrived"] = s->arrived();
   }
-  if (view.frame()) j["last_frame_tick"] = view.frame()->tick();
+  if (client.view().frame()) j["last_frame_tick"] = client.view().frame()->tick;
+  j["ok"] = status == app::kExitOk;
+  if (!message.empty()) j["failure"] = message;
   std::printf("%s\n", j.dump().c_str());
-  if (!view.finished()) {
-    std::fprintf(stderr, "velos-client: %s within %.1f s\n",
-                 view.session() ? "the session did not finish" : "no session found on this domain",
-                 o.timeout);
-    return app::kExitFailure;
-  }
-  return app::kExitOk;
+  return status;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"velos-client: joins a VELOS session on this host over DDS and follows it until it "
-               "finishes. Prints a JSON summary line at the end.",
+  CLI::App app{"velos-client: joins a VELOS session on this host over DDS as an observer, designer, crew member or "
+               "passenger avatar. With --script it runs a timeline of actions and expectations (docs/client-scripts.md) "
+               "and exits 1 if one fails; without, it follows the session until it finishes. Prints a JSON summary line.",
                "velos-client"};
   Options o;
   app.add_option("--domain", o.domain, "DDS domain id of the session (0..232)")->check(CLI::Range(0, 232));
   app.add_option("--name", o.name, "Participant name");
-  app.add_option("--role", o.role, "Role in the session (only observer exists so far)")
-      ->check(CLI::IsMember({"observer"}));
+  app.add_option("--role", o.role, "observer, designer, crew or passenger")
+      ->check(CLI::IsMember({"observer", "designer", "crew", "passenger"}));
   app.add_option("--transport", o.transport, "shm (shared memory) or udp-localhost")
       ->check(CLI::IsMember({"shm", "udp-localhost"}));
+  app.add_option("--script", o.script, "A script to run (YAML timeline; docs/client-scripts.md)")->check(CLI::ExistingFile);
   app.add_flag("--follow", o.follow, "Print the live state, one line per second");
-  app.add_option("--timeout", o.timeout, "Give up after this many s (exit status 1)")
-      ->check(CLI::Range(0.1, 86400.0));
-  return app::cli_main(app, argc, argv, [&] { return follow(o); });
+  app.add_option("--frames", o.frames_out, "Write every whole frame received to this CSV file");
+  app.add_flag("--reliable", o.reliable, "Read the reliable frame topic (every tick; for recorders)");
+  app.add_option("--timeout", o.timeout, "Give up after this many s (exit status 1)")->check(CLI::Range(0.1, 86400.0));
+  app.add_option("--join-timeout", o.join_timeout, "Give up joining after this many s")->check(CLI::Range(0.1, 3600.0));
+  return app::cli_main(app, argc, argv, [&] { return run(o); });
 }

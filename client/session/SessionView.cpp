@@ -1,13 +1,14 @@
 #include "client/session/SessionView.hpp"
 
-
 #include "idl/transport/Topics.hpp"
 
 namespace velos::client {
 
-SessionView::SessionView(transport::Participant& participant)
-    : session_reader_(participant, transport::kSessionTopic, transport::session_reader_qos()),
-      frame_reader_(participant, transport::kAgentsTopic, transport::stream_reader_qos()) {}
+SessionView::SessionView(transport::Participant& participant, ViewOptions options)
+    : session_reader_(participant, transport::kSessionTopic, transport::kSessionQos),
+      frame_reader_(participant, options.reliable_frames ? transport::kAgentsReliableTopic : transport::kAgentsTopic,
+                    options.reliable_frames ? transport::kRecorderQos : transport::kStreamQos),
+      event_reader_(participant, transport::kEventsTopic, transport::kEventsQos) {}
 
 bool SessionView::poll() {
   bool any = false;
@@ -16,17 +17,21 @@ bool SessionView::poll() {
     session_ = info;
     any = true;
   }
+  Event e;
+  while (event_reader_.take(e)) {
+    ++events_;
+    if (on_event) on_event(e);
+    any = true;
+  }
   while (frame_reader_.take(scratch_)) {
-    // Best-effort frames may arrive out of order only across a reconnection; keep the newest.
-    if (!frame_ || scratch_.tick() >= frame_->tick()) frame_ = scratch_;
-    ++frames_;
+    if (frames_.add(scratch_) && on_frame) on_frame(*frames_.frame());
     any = true;
   }
   return any;
 }
 
 bool SessionView::wait_and_poll(std::chrono::milliseconds timeout) {
-  // Two readers, one wait: wait on frames (the frequent topic), then poll both.
+  // Three readers, one wait: wait on frames (the frequent topic), then poll all.
   frame_reader_.wait(timeout);
   return poll();
 }

@@ -11,6 +11,7 @@ const char* to_string(AgentStatus s) {
     case AgentStatus::Moving: return "moving";
     case AgentStatus::Interrupted: return "interrupted";
     case AgentStatus::Arrived: return "arrived";
+    case AgentStatus::Removed: return "removed";
   }
   return "unknown";
 }

@@ -12,11 +12,13 @@
 namespace velos::crowd {
 
 /// Waiting for the alarm; responding (the response time, before moving); moving; interrupted by
-/// an MII; arrived at the goal.
-enum class AgentStatus : std::uint8_t { Waiting, Responding, Moving, Interrupted, Arrived };
+/// an MII; arrived at the goal; removed (an avatar whose participant left the session).
+enum class AgentStatus : std::uint8_t { Waiting, Responding, Moving, Interrupted, Arrived, Removed };
 [[nodiscard]] const char* to_string(AgentStatus s);
 
-enum class AgentRole : std::uint8_t { Passenger, Crew };
+/// An avatar is moved by a participant of a session (its client), not by a mind; the others see
+/// it and avoid it like anyone else.
+enum class AgentRole : std::uint8_t { Passenger, Crew, Avatar };
 
 inline constexpr std::int32_t kNoLeader = -1;
 inline constexpr std::int32_t kNoStair = -1;

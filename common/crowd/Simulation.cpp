@@ -85,17 +85,103 @@ Simulation::Simulation(Crowd crowd, std::vector<Mind> minds, std::shared_ptr<con
   deck_z_.assign(static_cast<std::size_t>(max_deck) + 1, 0.0);
   for (const auto& [d, z] : config_.deck_height) deck_z_[d] = z;
 
-  on_deck_.assign(n, 1);
-  speed_factor_.assign(n, 1.0);
-  severity_.assign(n, 0.0);
-  guide_factor_.assign(n, 1.0);
-  next_plan_time_.assign(n, 0.0);
-  next_velocity_.assign(n, Vec2::Zero());
   next_wander_angle_ = crowd_.wander_angle;
   next_rng_state_ = crowd_.rng_state;
-  points_.resize(static_cast<Eigen::Index>(n));
+  resize_scratch();
   ship_ = motion_->at(0.0);
   if (config_.alarm_at_start) sound_alarm();
+}
+
+void Simulation::resize_scratch() {
+  const std::size_t n = crowd_.size();
+  on_deck_.resize(n, 1);
+  speed_factor_.resize(n, 1.0);
+  severity_.resize(n, 0.0);
+  guide_factor_.resize(n, 1.0);
+  next_plan_time_.resize(n, 0.0);
+  next_velocity_.resize(n, Vec2::Zero());
+  next_wander_angle_.resize(n, 0.0);
+  next_rng_state_.resize(n, 0);
+  followers_.resize(n);
+  slot_of_.resize(n);
+  avatar_command_.resize(n);
+  points_.resize(static_cast<Eigen::Index>(n));
+}
+
+std::uint32_t Simulation::add_avatar(AgentSpec spec) {
+  if (spec.deck >= deck_z_.size()) throw std::invalid_argument("Simulation: an avatar on an unknown deck");
+  if (!(spec.max_speed > 0.0)) throw std::invalid_argument("Simulation: an avatar's max_speed must be positive");
+  spec.role = AgentRole::Avatar;
+  spec.leader = kNoLeader;
+  spec.goal = spec.position;
+  spec.goal_deck = spec.deck;
+  const std::size_t slot = crowd_.add(spec);
+  const auto id = static_cast<std::uint32_t>(slot_of_.size());
+  crowd_.status[slot] = AgentStatus::Moving;
+  crowd_.needs_plan[slot] = 0;
+  crowd_.start_time[slot] = time();
+  resize_scratch();
+  slot_of_[id] = static_cast<std::uint32_t>(slot);
+  next_wander_angle_[slot] = crowd_.wander_angle[slot];
+  next_rng_state_[slot] = crowd_.rng_state[slot];
+  avatar_command_[id] = AvatarCommand{};
+  ++avatars_;
+  return id;
+}
+
+bool Simulation::is_present_avatar(std::uint32_t id) const {
+  if (id >= slot_of_.size()) return false;
+  const std::size_t i = slot_of_[id];
+  return crowd_.role[i] == AgentRole::Avatar && crowd_.status[i] != AgentStatus::Removed;
+}
+
+void Simulation::set_avatar_command(std::uint32_t id, const AvatarCommand& command) {
+  if (!is_present_avatar(id)) throw std::invalid_argument("Simulation: no such avatar");
+  if (!command.value.allFinite()) throw std::invalid_argument("Simulation: avatar command must be finite");
+  avatar_command_[id] = command;
+}
+
+void Simulation::remove_avatar(std::uint32_t id) {
+  if (!is_present_avatar(id)) throw std::invalid_argument("Simulation: no such avatar");
+  const std::size_t i = slot_of_[id];
+  crowd_.status[i] = AgentStatus::Removed;
+  crowd_.velocity[i] = Vec2::Zero();
+  avatar_command_[id] = AvatarCommand{};
+}
+
+void Simulation::redirect(std::span<const std::uint32_t> ids, std::uint16_t deck, const Vec2& goal) {
+  for (std::uint32_t id : ids) {
+    if (id >= slot_of_.size()) throw std::invalid_argument("Simulation: redirect of an unknown agent");
+    const std::size_t i = slot_of_[id];
+    if (crowd_.role[i] == AgentRole::Avatar || crowd_.status[i] == AgentStatus::Arrived) continue;
+    crowd_.goal[i] = goal;
+    crowd_.goal_deck[i] = deck;
+    crowd_.needs_plan[i] = 1;
+    next_plan_time_[i] = 0.0;
+  }
+}
+
+void Simulation::set_motion(std::shared_ptr<const ship::MotionSource> motion) {
+  if (!motion) throw std::invalid_argument("Simulation: a motion source is required");
+  motion_ = std::move(motion);
+}
+
+Vec2 Simulation::avatar_velocity(std::size_t i) const {
+  const AvatarCommand& c = avatar_command_[crowd_.id[i]];
+  const double vmax = crowd_.max_speed[i];
+  Vec2 v = c.value;
+  if (c.mode == AvatarCommand::Mode::Target) {
+    // Straight at the target, slowing over the last metre, stopping within 5 cm of it.
+    const Vec2 to = c.value - crowd_.position[i];
+    const double d = to.norm();
+    v = d < 0.05 ? Vec2(Vec2::Zero()) : Vec2(to * (vmax * std::min(1.0, d) / d));
+  }
+  if (const double s = v.norm(); s > vmax) v *= vmax / s;
+  // An avatar never walks into a wall: a step that would leave the walkable area is not taken.
+  if (const nav::DistanceField* walls = navigation_ ? navigation_->walls(crowd_.deck[i]) : nullptr;
+      walls && walls->distance(crowd_.position[i] + v * config_.dt) <= 0.0)
+    return Vec2::Zero();
+  return v;
 }
 
 void Simulation::sound_alarm() {
@@ -132,8 +218,10 @@ void Simulation::reorder_for_locality() {
   // order. At the first tick there is no last tick: build it now (a crowd may start in any order).
   if (tick_ == 0) rebuild_neighbours();
   std::vector<std::uint32_t> order(grid_.order().begin(), grid_.order().end());
-  for (std::size_t i = 0; i < n; ++i)
-    if (!on_deck_[i]) order.push_back(static_cast<std::uint32_t>(i));
+  std::vector<std::uint8_t> listed(n, 0);
+  for (std::uint32_t i : order) listed[i] = 1;
+  for (std::size_t i = 0; i < n; ++i)  // off the grid: on a stair, arrived, or added since
+    if (!listed[i]) order.push_back(static_cast<std::uint32_t>(i));
   crowd_.permute(order);
   std::vector<double> plan_time(n);
   for (std::size_t k = 0; k < n; ++k) plan_time[k] = next_plan_time_[order[k]];
@@ -157,7 +245,9 @@ void Simulation::start_agents() {
 void Simulation::plan_routes() {
   const double t = time();
   for (std::size_t i = 0; i < crowd_.size(); ++i) {
-    if (!crowd_.needs_plan[i] || crowd_.status[i] == AgentStatus::Arrived || t < next_plan_time_[i]) continue;
+    if (!crowd_.needs_plan[i] || crowd_.status[i] == AgentStatus::Arrived || crowd_.role[i] == AgentRole::Avatar ||
+        t < next_plan_time_[i])
+      continue;
     if (!navigation_) {  // open deck: straight to the goal
       crowd_.path[i].clear();
       crowd_.needs_plan[i] = 0;
@@ -182,7 +272,8 @@ void Simulation::rebuild_neighbours() {
   // Everyone still on board is an obstacle to the others, moving or not; arrived agents have left.
   // People on a stair are off the decks' grids.
   for (std::size_t i = 0; i < crowd_.size(); ++i)
-    on_deck_[i] = crowd_.status[i] != AgentStatus::Arrived && crowd_.on_stair[i] == kNoStair;
+    on_deck_[i] = crowd_.status[i] != AgentStatus::Arrived && crowd_.status[i] != AgentStatus::Removed &&
+                  crowd_.on_stair[i] == kNoStair;
   grid_.rebuild(crowd_.position, on_deck_);
 }
 
@@ -213,7 +304,7 @@ void Simulation::apply_ship_motion_effects() {
   const double t = time();
   for (std::size_t i = 0; i < n; ++i) {
     AgentStatus& st = crowd_.status[i];
-    if (st != AgentStatus::Moving && st != AgentStatus::Interrupted) continue;
+    if ((st != AgentStatus::Moving && st != AgentStatus::Interrupted) || crowd_.role[i] == AgentRole::Avatar) continue;
     const auto k = static_cast<Eigen::Index>(i);
     const double lat = std::max(tipping_.lat_port[k], tipping_.lat_stbd[k]);
     const double lon = std::max(tipping_.lon_aft[k], tipping_.lon_fore[k]);
@@ -263,6 +354,10 @@ void Simulation::compute_next_velocities(std::size_t begin, std::size_t end) {
     next_rng_state_[i] = crowd_.rng_state[i];
     if (crowd_.status[i] != AgentStatus::Moving || crowd_.on_stair[i] != kNoStair) {
       next_velocity_[i] = Vec2::Zero();  // on a stair the position follows the stair (commit)
+      continue;
+    }
+    if (crowd_.role[i] == AgentRole::Avatar) {
+      next_velocity_[i] = avatar_velocity(i);
       continue;
     }
     const Mind& mind = minds_[crowd_.mind[i]];
@@ -350,7 +445,7 @@ void Simulation::commit_and_detect_arrivals() {
       continue;
     }
     const double reach = minds_[crowd_.mind[i]].arrival_radius;
-    if (st != AgentStatus::Moving) continue;
+    if (st != AgentStatus::Moving || crowd_.role[i] == AgentRole::Avatar) continue;
     if (crowd_.route_stair[i] != kNoStair && !crowd_.path[i].empty() &&
         (crowd_.path[i].back() - crowd_.position[i]).squaredNorm() <= reach * reach) {
       start_stair(i);

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "common/crowd/Crowd.hpp"
@@ -34,6 +35,12 @@ struct SimulationConfig {
 };
 
 enum class EventKind : std::uint8_t { Started, Arrived, MiiStarted, MiiEnded, NoRoute };
+
+/// What moves an avatar: a desired velocity (m/s), or a target it walks straight to (m).
+struct AvatarCommand {
+  enum class Mode : std::uint8_t { Velocity, Target } mode{Mode::Velocity};
+  Vec2 value{Vec2::Zero()};
+};
 struct Event {
   std::uint64_t tick;
   std::uint32_t agent;  ///< id
@@ -55,6 +62,21 @@ class Simulation {
   void sound_alarm();
   /// The geometry changed (a door opened or closed): every agent replans at the next tick.
   void topology_changed();
+  /// Sends agents `ids` (those not arrived) to `goal` on `deck`: they replan at the next tick.
+  void redirect(std::span<const std::uint32_t> ids, std::uint16_t deck, const Vec2& goal);
+  /// The ship's motion from now on (a new sea state or heading), read from the current time.
+  void set_motion(std::shared_ptr<const ship::MotionSource> motion);
+
+  /// Adds an avatar (spec.role is set to Avatar) standing at spec.position on spec.deck; returns
+  /// its id. It moves only by set_avatar_command(), at most at spec.max_speed, and never into a
+  /// wall; no MII stops it and it never arrives. Throws std::invalid_argument for a deck the
+  /// simulation does not know.
+  std::uint32_t add_avatar(AgentSpec spec);
+  /// Throws std::invalid_argument unless `id` is an avatar still present.
+  void set_avatar_command(std::uint32_t id, const AvatarCommand& command);
+  /// The avatar leaves: it stops being an obstacle (status Removed).
+  void remove_avatar(std::uint32_t id);
+  [[nodiscard]] bool is_present_avatar(std::uint32_t id) const;
 
   [[nodiscard]] std::uint64_t tick() const { return tick_; }
   [[nodiscard]] double time() const { return static_cast<double>(tick_) * config_.dt; }
@@ -64,7 +86,9 @@ class Simulation {
   /// The slot of agent `id`.
   [[nodiscard]] std::size_t slot_of(std::uint32_t id) const { return slot_of_[id]; }
   [[nodiscard]] const ship::ShipState& ship() const { return ship_; }
-  [[nodiscard]] bool all_arrived() const { return crowd_.arrived_count() == crowd_.size(); }
+  /// Every agent that is not an avatar has arrived.
+  [[nodiscard]] bool all_arrived() const { return crowd_.arrived_count() + avatars_ == crowd_.size(); }
+  [[nodiscard]] std::size_t avatar_count() const { return avatars_; }
   /// Events of the last tick.
   [[nodiscard]] const std::vector<Event>& events() const { return events_; }
   /// Per slot, for the last tick: the factor on max_velocity from the ship's motion (0..1).
@@ -82,6 +106,8 @@ class Simulation {
   void commit_and_detect_arrivals();
   void start_stair(std::size_t slot);
   void walk_stair(std::size_t slot, double dt);
+  [[nodiscard]] Vec2 avatar_velocity(std::size_t slot) const;
+  void resize_scratch();
 
   Crowd crowd_;
   std::vector<Mind> minds_;
@@ -104,6 +130,8 @@ class Simulation {
   std::vector<std::uint64_t> next_rng_state_;
   std::vector<std::vector<std::uint32_t>> followers_;  // by id, of ids
   std::vector<std::uint32_t> slot_of_;                 // by id
+  std::vector<AvatarCommand> avatar_command_;          // by id (unused for the others)
+  std::size_t avatars_{0};
   ship::PointBatch points_;
   ship::PointBatchResult tipping_;
   // Inclination, the same for everyone on board at this tick.

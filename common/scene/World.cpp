@@ -43,6 +43,8 @@ std::unique_ptr<nav::DeckNavigation> build_navigation(const Scene& s) {
   return std::make_unique<nav::DeckNavigation>(std::move(decks), s.topology);
 }
 
+}  // namespace
+
 void build_motion(const Scene& s, World& w) {
   const MotionSpec& m = s.motion;
   switch (m.source) {
@@ -84,6 +86,8 @@ void build_motion(const Scene& s, World& w) {
   }
   if (!m.random_start) w.latest_start = 0.0;
 }
+
+namespace {
 
 const nav::Area* find_area(const Scene& s, const std::string& name) {
   for (const auto& a : s.topology.areas)

@@ -34,4 +34,8 @@ struct World {
 /// motion record and demographics, so that only the navigation is built again.
 World build_world(const Scene& scene, const World* share = nullptr);
 
+/// Builds (again) only the ship's motion record of `scene` into `world`: for a session whose sea
+/// state changes while it runs. The record of an RAO scene is synthesised (a few tenths of a s).
+void build_motion(const Scene& scene, World& world);
+
 }  // namespace velos::scene

@@ -1,8 +1,11 @@
 #include "idl/transport/Participant.hpp"
 
+#include <charconv>
+#include <cstdlib>
 #include <stdexcept>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
@@ -15,6 +18,50 @@ bool parse_transport(std::string_view name, Transport& out) {
   if (name == "shm") out = Transport::SharedMemory;
   else if (name == "udp-localhost") out = Transport::Localhost;
   else return false;
+  return true;
+}
+
+namespace {
+
+bool fail(std::string* why, const char* message) {
+  if (why) *why = message;
+  return false;
+}
+
+// A decimal number of at most five digits, no sign, no leading zero (a lone 0 is fine), <= max.
+bool parse_decimal(std::string_view field, unsigned max, unsigned& out) {
+  if (field.empty() || field.size() > 5 || (field.size() > 1 && field.front() == '0')) return false;
+  for (const char c : field)
+    if (c < '0' || c > '9') return false;
+  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), out);
+  return ec == std::errc{} && end == field.data() + field.size() && out <= max;
+}
+
+}  // namespace
+
+bool parse_discovery_server(std::string_view text, DiscoveryServerAddress& out, std::string* why) {
+  const auto colon = text.rfind(':');
+  if (colon == std::string_view::npos) return fail(why, "no \":PORT\"");
+  DiscoveryServerAddress address;
+  std::string_view rest = text.substr(0, colon);
+  for (std::size_t i = 0; i < address.ip.size(); ++i) {
+    const auto dot = rest.find('.');
+    const bool last = i + 1 == address.ip.size();
+    unsigned octet = 0;
+    if ((dot == std::string_view::npos) != last || !parse_decimal(rest.substr(0, dot), 255, octet))
+      return fail(why, "HOST is not a dotted IPv4 address (four numbers 0..255 without "
+                       "leading zeros; no host names)");
+    address.ip[i] = static_cast<std::uint8_t>(octet);
+    if (!last) rest.remove_prefix(dot + 1);
+  }
+  // A server is one host: not 0.x.x.x (unspecified), multicast (224..239) or reserved/broadcast.
+  if (address.ip[0] == 0 || address.ip[0] >= 224)
+    return fail(why, "HOST is not a unicast address (its first number must be 1..223)");
+  unsigned port = 0;
+  if (!parse_decimal(text.substr(colon + 1), 65535, port) || port == 0)
+    return fail(why, "PORT is not a number 1..65535");
+  address.port = static_cast<std::uint16_t>(port);
+  out = address;
   return true;
 }
 
@@ -45,13 +92,74 @@ fdds::DomainParticipantQos host_only_qos(const ParticipantOptions& o) {
   return qos;
 }
 
+// A Discovery Server client: its only way to find peers is the server, whose GUID prefix is the
+// one `fastdds discovery -i 0` gives it (44.53.00.5f.45.50.52.4f.53.49.4d.41). Fast DDS then sends
+// participant announcements only to the server: no multicast, and no initial peers are set.
+fdds::DomainParticipantQos discovery_client_qos(const ParticipantOptions& o,
+                                                const DiscoveryServerAddress& server) {
+  fdds::DomainParticipantQos qos;
+  qos.name(o.name);
+  qos.transport().use_builtin_transports = false;
+  // On loopback the whole session stays on this host (the tests); otherwise every interface, since
+  // peers on other hosts must reach this participant's unicast locators.
+  const bool loopback = server.ip == std::array<std::uint8_t, 4>{127, 0, 0, 1};
+  auto udp = std::make_shared<rtps::UDPv4TransportDescriptor>();
+  if (loopback) udp->interfaceWhiteList = {"127.0.0.1"};
+  qos.transport().user_transports.push_back(udp);
+  // Naming our own unicast locator (port 0: Fast DDS picks it from the domain) keeps Fast DDS from
+  // adding its default multicast one, so the participant does not even listen for multicast.
+  // 0.0.0.0 stands for every interface.
+  eprosima::fastrtps::rtps::Locator_t own;
+  own.kind = LOCATOR_KIND_UDPv4;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(own, loopback ? 127 : 0, 0, 0, loopback ? 1 : 0);
+
+  eprosima::fastrtps::rtps::RemoteServerAttributes remote;
+  if (!rtps::get_server_client_default_guidPrefix(0, remote.guidPrefix))
+    throw std::runtime_error("DDS: no default GUID prefix for discovery server 0");
+  eprosima::fastrtps::rtps::Locator_t locator;
+  locator.kind = LOCATOR_KIND_UDPv4;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(locator, server.ip[0], server.ip[1], server.ip[2],
+                                               server.ip[3]);
+  locator.port = server.port;
+  remote.metatrafficUnicastLocatorList.push_back(locator);
+
+  auto& builtin = qos.wire_protocol().builtin;
+  builtin.discovery_config.discoveryProtocol =
+      eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+  builtin.discovery_config.m_DiscoveryServers.push_back(remote);
+  builtin.initialPeersList.clear();
+  builtin.metatrafficMulticastLocatorList.clear();
+  builtin.metatrafficUnicastLocatorList.push_back(own);
+  return qos;
+}
+
+fdds::DomainParticipantQos participant_qos(const ParticipantOptions& o) {
+  // Left to itself, Fast DDS turns a participant with simple discovery into a client of the
+  // servers in ROS_DISCOVERY_SERVER but keeps our host-only transports: over shared memory it then
+  // reaches neither the server nor anyone else. So read the variable here and make a real client.
+  std::string source = "discovery server";
+  std::string text = o.discovery_server;
+  if (const char* env = std::getenv("ROS_DISCOVERY_SERVER"); text.empty() && env && *env) {
+    source = "ROS_DISCOVERY_SERVER";
+    text = env;
+  }
+  if (text.empty()) return host_only_qos(o);
+  DiscoveryServerAddress server;
+  std::string why;
+  if (!parse_discovery_server(text, server, &why))
+    throw std::invalid_argument(source + " \"" + text + "\": " + why +
+                                "; expected one HOST:PORT, e.g. 192.168.1.10:11811");
+  return discovery_client_qos(o, server);
+}
+
 }  // namespace
 
 Participant::Participant(const ParticipantOptions& options) {
   if (options.domain > 232) throw std::invalid_argument("DDS domain id must be in 0..232");
+  const fdds::DomainParticipantQos qos = participant_qos(options);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  participant_ = factory->create_participant(options.domain, host_only_qos(options), nullptr,
-                                             fdds::StatusMask::none());
+  participant_ =
+      factory->create_participant(options.domain, qos, nullptr, fdds::StatusMask::none());
   if (!participant_)
     throw std::runtime_error("DDS: cannot create a participant on domain " +
                              std::to_string(options.domain));

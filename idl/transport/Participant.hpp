@@ -1,6 +1,8 @@
 #pragma once
-/// A DDS domain participant restricted to this host, and typed endpoints on it. RAII: endpoints
-/// are deleted before the participant that made them (declare them after it).
+/// A DDS domain participant restricted to this host (or a client of a Discovery Server), and typed
+/// endpoints on it. RAII: endpoints are deleted before the participant that made them (declare them
+/// after it).
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <map>
@@ -18,6 +20,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "idl/transport/Topics.hpp"
+
 namespace velos::transport {
 
 /// Both transports keep all traffic on this machine.
@@ -29,10 +33,31 @@ enum class Transport {
 /// "shm" or "udp-localhost"; false if neither.
 bool parse_transport(std::string_view name, Transport& out);
 
+/// Where a Fast DDS Discovery Server listens: a UDPv4 unicast address and port.
+struct DiscoveryServerAddress {
+  std::array<std::uint8_t, 4> ip{};  ///< e.g. {192, 168, 1, 10}
+  std::uint16_t port{0};             ///< UDP port, 1..65535 (`fastdds discovery` uses 11811)
+};
+
+/// Parses "HOST:PORT": HOST a dotted IPv4 unicast address (first octet 1..223, no leading zeros,
+/// no host names), PORT 1..65535, e.g. "192.168.1.10:11811". False if malformed, and then `why`
+/// (if given) says what is wrong, for a command line's error message.
+bool parse_discovery_server(std::string_view text, DiscoveryServerAddress& out,
+                            std::string* why = nullptr);
+
 struct ParticipantOptions {
   std::uint32_t domain{0};  ///< DDS domain id, 0..232; sessions on one host use distinct ids
   Transport transport{Transport::SharedMemory};
   std::string name{"velos"};
+  /// A Discovery Server, "HOST:PORT" (see parse_discovery_server). Empty: the environment
+  /// variable ROS_DISCOVERY_SERVER if set (same format), else off (host-only discovery). When
+  /// on, the participant is a client of the server with id 0 (the one `fastdds discovery -i 0`
+  /// starts) and discovers peers only through it: no multicast, no other initial peers. The domain
+  /// id then no longer separates sessions (one server per session). `transport` is ignored:
+  /// discovery and data go over UDPv4, on 127.0.0.1 alone if HOST is 127.0.0.1, else on every
+  /// interface of this host (no whitelist: that is what lets sessions span hosts). Malformed: the
+  /// constructor throws std::invalid_argument. docs/discovery-server.md has the commands and ports.
+  std::string discovery_server;
 };
 
 class Participant {
@@ -77,6 +102,7 @@ class Writer {
     writer_ = p.publisher()->create_datawriter(p.topic<PubSubType>(topic), qos);
     if (!writer_) throw std::runtime_error("DDS: cannot create a writer on topic " + topic);
   }
+  Writer(Participant& p, const std::string& topic, const TopicQos& qos) : Writer(p, topic, writer_qos(qos)) {}
   ~Writer() { participant_.publisher()->delete_datawriter(writer_); }
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
@@ -112,6 +138,7 @@ class Reader {
     reader_ = p.subscriber()->create_datareader(p.topic<PubSubType>(topic), qos);
     if (!reader_) throw std::runtime_error("DDS: cannot create a reader on topic " + topic);
   }
+  Reader(Participant& p, const std::string& topic, const TopicQos& qos) : Reader(p, topic, reader_qos(qos)) {}
   ~Reader() { participant_.subscriber()->delete_datareader(reader_); }
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;

@@ -5,45 +5,60 @@
 
 namespace velos::transport {
 
+// Server to clients.
 inline constexpr const char* kSessionTopic = "velos/session";
 inline constexpr const char* kAgentsTopic = "velos/agents";
+inline constexpr const char* kAgentsReliableTopic = "velos/agents/reliable";
 inline constexpr const char* kShipTopic = "velos/ship";
+inline constexpr const char* kEventsTopic = "velos/events";
+// Clients to the server.
+inline constexpr const char* kJoinTopic = "velos/join";
+inline constexpr const char* kLeaveTopic = "velos/leave";
+inline constexpr const char* kHeartbeatTopic = "velos/heartbeat";
+inline constexpr const char* kAvatarTopic = "velos/avatar";
+inline constexpr const char* kCrewTopic = "velos/crew";
+inline constexpr const char* kControlTopic = "velos/control";
 
-/// SessionInfo: reliable and transient-local, keep-last 1, so a late joiner gets it at once.
-inline eprosima::fastdds::dds::DataWriterQos session_writer_qos() {
-  eprosima::fastdds::dds::DataWriterQos q = eprosima::fastdds::dds::DATAWRITER_QOS_DEFAULT;
-  q.reliability().kind = eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS;
-  q.durability().kind = eprosima::fastdds::dds::TRANSIENT_LOCAL_DURABILITY_QOS;
-  q.history().kind = eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS;
-  q.history().depth = 1;
-  return q;
-}
-inline eprosima::fastdds::dds::DataReaderQos session_reader_qos() {
-  eprosima::fastdds::dds::DataReaderQos q = eprosima::fastdds::dds::DATAREADER_QOS_DEFAULT;
-  q.reliability().kind = eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS;
-  q.durability().kind = eprosima::fastdds::dds::TRANSIENT_LOCAL_DURABILITY_QOS;
-  q.history().kind = eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS;
-  q.history().depth = 1;
-  return q;
-}
+/// Agents per AgentFrame chunk: 2,000 x 28 B of CDR is 56 KB, under the 64 KB that best-effort
+/// samples must stay below with Fast DDS 2.9 (../shared/TOOLCHAIN.md). The IDL bounds it at 2,048.
+inline constexpr std::size_t kAgentsPerChunk = 2000;
+/// Events a late joiner can still read from the server's history.
+inline constexpr int kEventHistory = 10000;
+/// Samples of the reliable frame topic buffered for a slow recorder (chunks, not ticks): 32 per chunk key.
+inline constexpr int kReliableFrameHistory = 2048;
 
-/// AgentFrame and ShipState: best-effort, volatile, keep-last 1, so a slow subscriber never holds
-/// the server back; it just sees the newest frame.
-inline eprosima::fastdds::dds::DataWriterQos stream_writer_qos() {
-  eprosima::fastdds::dds::DataWriterQos q = eprosima::fastdds::dds::DATAWRITER_QOS_DEFAULT;
-  q.reliability().kind = eprosima::fastdds::dds::BEST_EFFORT_RELIABILITY_QOS;
-  q.durability().kind = eprosima::fastdds::dds::VOLATILE_DURABILITY_QOS;
-  q.history().kind = eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS;
-  q.history().depth = 1;
-  return q;
-}
-inline eprosima::fastdds::dds::DataReaderQos stream_reader_qos() {
-  eprosima::fastdds::dds::DataReaderQos q = eprosima::fastdds::dds::DATAREADER_QOS_DEFAULT;
-  q.reliability().kind = eprosima::fastdds::dds::BEST_EFFORT_RELIABILITY_QOS;
-  q.durability().kind = eprosima::fastdds::dds::VOLATILE_DURABILITY_QOS;
-  q.history().kind = eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS;
-  q.history().depth = 1;
-  return q;
-}
+enum class Reliability { BestEffort, Reliable };
+enum class Durability { Volatile, TransientLocal };
+
+/// Chunks a tick may have: 64 x 2,000 agents.
+inline constexpr int kMaxChunks = 64;
+
+struct TopicQos {
+  Reliability reliability;
+  Durability durability;
+  bool keep_all;  ///< keep-all within `depth` samples per instance, else keep-last `depth`
+  int depth;      ///< per instance
+  int instances{1};  ///< keys held at once (chunks, clients); 1 for a topic without a key
+};
+
+/// SessionInfo: a late joiner gets it at once.
+inline constexpr TopicQos kSessionQos{Reliability::Reliable, Durability::TransientLocal, false, 1};
+/// AgentFrame, ShipState: a slow subscriber never holds the server back; it sees the newest chunk
+/// of each key.
+inline constexpr TopicQos kStreamQos{Reliability::BestEffort, Durability::Volatile, false, 1, kMaxChunks};
+/// AgentFrame for recorders: every chunk, as long as the recorder keeps up within the buffer.
+inline constexpr TopicQos kRecorderQos{Reliability::Reliable, Durability::Volatile, true,
+                                       kReliableFrameHistory / kMaxChunks, kMaxChunks};
+/// Events: every one, a late joiner included, within the bound.
+inline constexpr TopicQos kEventsQos{Reliability::Reliable, Durability::TransientLocal, false, kEventHistory};
+/// Join: reliable and transient-local, so a join written before the server matched still arrives.
+inline constexpr TopicQos kJoinQos{Reliability::Reliable, Durability::TransientLocal, false, 1};
+/// Leave, AvatarInput, CrewAction, SessionControl: every input, in order per client.
+inline constexpr TopicQos kInputQos{Reliability::Reliable, Durability::Volatile, true, 256};
+/// Heartbeat: keyed by client; only the newest of each client matters.
+inline constexpr TopicQos kHeartbeatQos{Reliability::BestEffort, Durability::Volatile, false, 1, 256};
+
+eprosima::fastdds::dds::DataWriterQos writer_qos(const TopicQos& t);
+eprosima::fastdds::dds::DataReaderQos reader_qos(const TopicQos& t);
 
 }  // namespace velos::transport

@@ -1,19 +1,26 @@
-// velos-server: the authoritative simulation, published over DDS on this host.
+// velos-server: the authoritative simulation of a session, over DDS on this host.
+#include <atomic>
 #include <chrono>
-#include <cmath>
+#include <csignal>
 #include <cstdio>
-#include <thread>
+#include <ctime>
+#include <fstream>
+#include <optional>
+#include <sstream>
 
 #include "common/app/CliMain.hpp"
-#include "common/scene/ScenarioRun.hpp"
 #include "common/scene/SceneLoader.hpp"
 #include "idl/transport/Participant.hpp"
-#include "server/dds/SessionPublisher.hpp"
+#include "server/session/LiveSession.hpp"
+#include "server/session/Replay.hpp"
+#include "server/session/SessionHost.hpp"
 
 using namespace velos;
-using Clock = std::chrono::steady_clock;
 
 namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop = true; }
 
 struct Options {
   std::string scene;
@@ -22,95 +29,129 @@ struct Options {
   bool seed_given{false};
   std::uint32_t domain{0};
   std::string transport{"shm"};
+  std::string discovery_server;
   double rate{10.0};
   bool fast{false};
   double speed{1.0};
   int wait_subscribers{0};
   double wait_timeout{10.0};
+  bool wait_start{false};
+  double client_timeout{5.0};
+  unsigned threads{1};
+  std::string record;
+  std::string replay;
 };
 
-int serve(const Options& o) {
-  const scene::Scene sc = scene::load_scene(o.scene, o.case_name);
-  const std::uint64_t seed = o.seed_given ? o.seed : sc.seed;
+std::string file_text(const std::string& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+transport::ParticipantOptions participant_options(const Options& o) {
   transport::ParticipantOptions po;
   po.domain = o.domain;
   po.name = "velos-server";
   transport::parse_transport(o.transport, po.transport);
-  transport::Participant participant(po);
-  server::SessionPublisher pub(participant, sc, seed);
-  const scene::World world = scene::build_world(sc);
-  scene::Run run = scene::make_run(sc, world, seed);
-  crowd::Simulation& sim = run.sim;
+  return po;
+}
 
-  pub.publish_session(sim, SessionStatus::SESSION_WAITING);
-  if (o.wait_subscribers > 0) {
-    std::fprintf(stderr, "velos-server: domain %u: waiting for %d subscriber(s)\n", o.domain,
-                 o.wait_subscribers);
-    const bool joined = transport::wait_until(
-        [&] { return pub.frame_subscribers() >= o.wait_subscribers &&
-                     pub.session_subscribers() >= o.wait_subscribers; },
-        std::chrono::milliseconds(static_cast<long>(o.wait_timeout * 1000)));
-    if (!joined) {
-      std::fprintf(stderr, "velos-server: no %d subscriber(s) joined within %.1f s\n",
-                   o.wait_subscribers, o.wait_timeout);
-      return app::kExitFailure;
-    }
+int serve(const Options& o) {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  if (!o.replay.empty()) {
+    transport::Participant participant(participant_options(o));
+    server::ReplayOptions ro;
+    ro.speed = o.fast ? 0.0 : o.speed;
+    ro.wait_subscribers = o.wait_subscribers;
+    ro.wait_timeout = o.wait_timeout;
+    return server::replay_session(o.replay, &participant, ro);
   }
-
-  // A frame every `publish_every` ticks, so --rate frames per simulated second.
-  const auto publish_every =
-      static_cast<std::uint64_t>(std::max(1.0, std::round(1.0 / (o.rate * sc.dt))));
-  pub.publish_session(sim, SessionStatus::SESSION_RUNNING);
-  pub.publish_frame(sim);
-  const auto start = Clock::now();
-  std::uint64_t failed_writes = 0;
-  while (!scene::run_finished(sc, sim)) {
-    sim.step();
-    if (sim.tick() % publish_every == 0 && !pub.publish_frame(sim)) ++failed_writes;
-    if (sim.tick() % static_cast<std::uint64_t>(std::max(1.0, std::round(1.0 / sc.dt))) == 0)
-      pub.publish_session(sim, SessionStatus::SESSION_RUNNING);
-    if (!o.fast)
-      std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(
-                                                std::chrono::duration<double>(sim.time() / o.speed)));
+  scene::Scene sc = scene::load_scene(o.scene, o.case_name);
+  server::HostOptions ho;
+  ho.seed = o.seed_given ? o.seed : sc.seed;
+  ho.wait_start = o.wait_start;
+  ho.speed = o.fast ? 0.0 : o.speed;
+  ho.threads = o.threads;
+  server::LiveOptions lo;
+  lo.publish_every = server::publish_interval(o.rate, sc.dt);
+  lo.wait_subscribers = o.wait_subscribers;
+  lo.wait_timeout = o.wait_timeout;
+  lo.intake.client_timeout = o.client_timeout;
+  if (!o.record.empty()) {
+    lo.record = o.record;
+    lo.meta = {{"scene_file", std::filesystem::absolute(sc.file).string()},
+               {"scene_text", file_text(sc.file)},
+               {"scene", sc.name},
+               {"case", sc.case_name},
+               {"seed", std::to_string(ho.seed)},
+               {"dt", std::to_string(sc.dt)},
+               {"wait_start", ho.wait_start ? "1" : "0"},
+               {"avatar_speed", std::to_string(ho.avatar_speed)},
+               {"recorded_at", utc_now()}};
   }
-  pub.publish_frame(sim);
-  pub.publish_session(sim, SessionStatus::SESSION_FINISHED);
-  // Let the reliable session topic reach every matched reader before the participant goes.
-  if (!pub.flush_session(std::chrono::seconds(2)))
-    std::fprintf(stderr, "velos-server: not every subscriber acknowledged the end of the session\n");
-  std::fprintf(stderr, "velos-server: finished at tick %llu (t = %.2f s), %zu/%zu arrived%s\n",
-               static_cast<unsigned long long>(sim.tick()), sim.time(),
-               sim.crowd().arrived_count(), sim.crowd().size(),
-               failed_writes ? ", some frame writes failed" : "");
-  return app::kExitOk;
+  server::SessionHost host(std::move(sc), ho);
+  transport::Participant participant(participant_options(o));
+  std::fprintf(stderr, "velos-server: %s%s%s, seed %llu, %zu agents, domain %u (%s)%s\n", host.scene().name.c_str(),
+               host.scene().case_name.empty() ? "" : " case ", host.scene().case_name.c_str(),
+               static_cast<unsigned long long>(ho.seed), host.sim().crowd().size(), o.domain, o.transport.c_str(),
+               o.wait_start ? ", waiting for a designer to start" : "");
+  return server::run_live_session(host, participant, lo, g_stop);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"velos-server: steps a VELOS scene and publishes its state over DDS (this host only).",
+  CLI::App app{"velos-server: the authoritative simulation of a VELOS session, published over DDS on this host.\n"
+               "Clients (velos-client) join on the same domain as observers, designers, crew or passenger avatars.",
                "velos-server"};
   Options o;
-  app.add_option("scene", o.scene, "Scene file, or a scene folder holding scene.yaml")->required();
+  app.add_option("scene", o.scene, "Scene file, or a scene folder holding scene.yaml (not with --replay)");
   app.add_option("--case", o.case_name, "Case of the scene to apply");
   app.add_option("--seed", o.seed, "Run seed (default: simulation.seed of the scene)")
       ->each([&](const std::string&) { o.seed_given = true; });
-  app.add_option("--domain", o.domain, "DDS domain id (0..232); one per session on a host")
-      ->check(CLI::Range(0, 232));
-  app.add_option("--transport", o.transport, "shm (shared memory) or udp-localhost")
+  app.add_option("--domain", o.domain, "DDS domain id (0..232); one per session on a host")->check(CLI::Range(0, 232));
+  app.add_option("--transport", o.transport, "shm (shared memory, default) or udp-localhost")
       ->check(CLI::IsMember({"shm", "udp-localhost"}));
-  app.add_option("--rate", o.rate, "Agent frames published per simulated second")
-      ->check(CLI::Range(0.001, 1e6));
+  app.add_option("--rate", o.rate, "Agent frames published per simulated second (default 10)")->check(CLI::Range(0.001, 1e6));
   auto* fast = app.add_flag("--fast", o.fast, "Step as fast as possible instead of in real time");
   auto* realtime = app.add_flag("--realtime", [&](std::int64_t) { o.fast = false; },
                                 "Pace simulated time to the wall clock (default)");
   realtime->excludes(fast);
-  app.add_option("--speed", o.speed, "With --realtime: simulated seconds per wall-clock second")
+  app.add_option("--speed", o.speed, "Simulated seconds per wall-clock second (default 1)")
       ->check(CLI::Range(0.01, 1000.0))
       ->excludes(fast);
-  app.add_option("--wait-subscribers", o.wait_subscribers,
-                 "Start only when this many subscribers have joined")->check(CLI::Range(0, 1000));
+  app.add_option("--record", o.record, "Record the whole session (inputs, frames, events) into this SQLite file");
+  app.add_option("--replay", o.replay, "Replay a recorded session: re-simulate it from its inputs, check every frame "
+                                       "against the recording and publish it (exit 1 on a difference)")
+      ->check(CLI::ExistingFile);
+  app.add_flag("--wait-start", o.wait_start, "Wait for a designer's start (velos-client ... do: resume) before stepping");
+  app.add_option("--wait-subscribers", o.wait_subscribers, "Start only when this many frame subscribers have matched")
+      ->check(CLI::Range(0, 1000));
   app.add_option("--wait-timeout", o.wait_timeout, "Give up waiting for subscribers after this many s")
       ->check(CLI::Range(0.0, 3600.0));
-  return app::cli_main(app, argc, argv, [&] { return serve(o); });
+  app.add_option("--client-timeout", o.client_timeout,
+                 "Remove a participant (and its avatar) not heard from for this many s (default 5)")
+      ->check(CLI::Range(0.1, 3600.0));
+  app.add_option("--threads", o.threads, "Threads for the crowd's step (results do not depend on it)")
+      ->check(CLI::Range(1u, 256u));
+  return app::cli_main(app, argc, argv, [&] {
+    if (o.replay.empty() == o.scene.empty()) {
+      std::fprintf(stderr, "velos-server: give a SCENE, or --replay FILE (not both)\nRun with --help for usage.\n");
+      return app::kExitBadInput;
+    }
+    if (!o.record.empty() && !o.replay.empty()) {
+      std::fprintf(stderr, "velos-server: --record and --replay do not go together\n");
+      return app::kExitBadInput;
+    }
+    return serve(o);
+  });
 }

@@ -5,32 +5,51 @@
 
 namespace velos::server {
 
-SessionPublisher::SessionPublisher(transport::Participant& participant, const scene::Scene& scene,
-                                   std::uint64_t seed)
-    : session_(participant, transport::kSessionTopic, transport::session_writer_qos()),
-      agents_(participant, transport::kAgentsTopic, transport::stream_writer_qos()),
-      ship_(participant, transport::kShipTopic, transport::stream_writer_qos()) {
-  info_.scene(scene.name);
-  info_.scene_case(scene.case_name);
-  info_.seed(seed);
-  info_.dt(scene.dt);
+SessionPublisher::SessionPublisher(transport::Participant& participant)
+    : session_(participant, transport::kSessionTopic, transport::kSessionQos),
+      agents_(participant, transport::kAgentsTopic, transport::kStreamQos),
+      reliable_agents_(participant, transport::kAgentsReliableTopic, transport::kRecorderQos),
+      ship_(participant, transport::kShipTopic, transport::kStreamQos),
+      events_(participant, transport::kEventsTopic, transport::kEventsQos) {}
+
+bool SessionPublisher::publish_session(const SessionInfo& info) {
+  SessionInfo copy = info;
+  copy.frame_chunks(static_cast<uint32_t>(chunks_.empty() ? 1 : chunks_.size()));
+  const bool ok = session_.write(copy);
+  if (!ok) ++stats_.failed_writes;
+  return ok;
 }
 
-bool SessionPublisher::publish_session(const crowd::Simulation& sim, SessionStatus status) {
-  info_.tick(sim.tick());
-  info_.sim_time(sim.time());
-  info_.status(status);
-  info_.agents(static_cast<uint32_t>(sim.crowd().size()));
-  info_.arrived(static_cast<uint32_t>(sim.crowd().arrived_count()));
-  return session_.write(info_);
-}
-
-bool SessionPublisher::publish_frame(const crowd::Simulation& sim) {
-  to_wire(sim, frame_);
+void SessionPublisher::publish_frame(const crowd::Simulation& sim, std::uint64_t stamp_ns) {
+  to_wire(sim, stamp_ns, chunks_);
   to_wire(sim, ship_state_);
-  const bool a = agents_.write(frame_);
-  const bool s = ship_.write(ship_state_);
-  return a && s;
+  for (auto& c : chunks_)
+    if (!agents_.write(c)) ++stats_.failed_writes;
+  // The reliable copy only when a recorder listens: it costs a second serialisation. Its history
+  // is bounded and a full one fails the write after a short block, so a stalled recorder loses
+  // ticks (counted) instead of stalling the simulation.
+  if (reliable_agents_.matched() > 0) {
+    bool whole = true;
+    for (auto& c : chunks_)
+      if (!reliable_agents_.write(c)) {
+        ++stats_.failed_writes;
+        whole = false;
+      }
+    stats_.reliable_frames += whole;
+  }
+  if (!ship_.write(ship_state_)) ++stats_.failed_writes;
+  ++stats_.frames;
+}
+
+void SessionPublisher::publish_events(std::vector<Event>& events) {
+  for (auto& e : events)
+    if (!events_.write(e)) ++stats_.failed_writes;
+}
+
+bool SessionPublisher::flush(std::chrono::milliseconds timeout) {
+  const bool a = session_.wait_for_acknowledgments(timeout);
+  const bool b = events_.wait_for_acknowledgments(timeout);
+  return a && b;
 }
 
 }  // namespace velos::server

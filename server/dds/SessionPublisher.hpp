@@ -1,38 +1,51 @@
 #pragma once
-/// The server's side of a session on DDS: SessionInfo, AgentFrame and ShipState writers.
+/// The server's side of a session on DDS: what it writes. SessionInfo, AgentFrame (best effort,
+/// and reliably for recorders when one listens), ShipState and Event.
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
 #include <velosPubSubTypes.h>
 
 #include "common/crowd/Simulation.hpp"
-#include "common/scene/Scene.hpp"
 #include "idl/transport/Participant.hpp"
 
 namespace velos::server {
 
+struct PublishStats {
+  std::uint64_t frames{0};           ///< ticks published
+  std::uint64_t failed_writes{0};    ///< best-effort or reliable writes that failed (dropped)
+  std::uint64_t reliable_frames{0};  ///< ticks written whole on the reliable topic
+};
+
 class SessionPublisher {
  public:
-  SessionPublisher(transport::Participant& participant, const scene::Scene& scene, std::uint64_t seed);
+  explicit SessionPublisher(transport::Participant& participant);
 
-  /// Publishes the session state (reliable); false if the write failed.
-  bool publish_session(const crowd::Simulation& sim, SessionStatus status);
-  /// Publishes this tick's agent frame and ship state (best effort); false if a write failed.
-  bool publish_frame(const crowd::Simulation& sim);
+  bool publish_session(const SessionInfo& info);
+  /// This tick's agents (in chunks) and the ship's state; `stamp_ns` is CLOCK_MONOTONIC now.
+  void publish_frame(const crowd::Simulation& sim, std::uint64_t stamp_ns);
+  /// The chunks last built by publish_frame, for a recorder.
+  [[nodiscard]] const std::vector<AgentFrame>& last_frame() const { return chunks_; }
+  void publish_events(std::vector<Event>& events);
 
-  /// Waits until every matched reader has acknowledged the session state, or `timeout` passes.
-  bool flush_session(std::chrono::milliseconds timeout) {
-    return session_.wait_for_acknowledgments(timeout);
-  }
-  /// Readers matched on the agent-frame topic.
-  int frame_subscribers() const { return agents_.matched(); }
-  /// Readers matched on the session topic.
-  int session_subscribers() const { return session_.matched(); }
+  /// Waits until every matched reader has acknowledged the session state and the events, or
+  /// `timeout` passes.
+  bool flush(std::chrono::milliseconds timeout);
+  [[nodiscard]] int frame_subscribers() const { return agents_.matched(); }
+  [[nodiscard]] int session_subscribers() const { return session_.matched(); }
+  [[nodiscard]] int recorders() const { return reliable_agents_.matched(); }
+  [[nodiscard]] const PublishStats& stats() const { return stats_; }
 
  private:
   transport::Writer<SessionInfoPubSubType> session_;
   transport::Writer<AgentFramePubSubType> agents_;
+  transport::Writer<AgentFramePubSubType> reliable_agents_;
   transport::Writer<ShipStatePubSubType> ship_;
-  SessionInfo info_;
-  AgentFrame frame_;
+  transport::Writer<EventPubSubType> events_;
+  std::vector<AgentFrame> chunks_;
   ShipState ship_state_;
+  PublishStats stats_;
 };
 
 }  // namespace velos::server

@@ -1,22 +1,50 @@
 #include "server/dds/WireConvert.hpp"
 
+#include <algorithm>
+#include <ctime>
+
 namespace velos::server {
 
-void to_wire(const crowd::Simulation& sim, AgentFrame& out) {
+std::uint64_t monotonic_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000ull + static_cast<std::uint64_t>(ts.tv_nsec);
+}
+
+void to_wire(const crowd::Simulation& sim, std::uint64_t stamp_ns, std::vector<AgentFrame>& chunks,
+             std::size_t per_chunk) {
   const crowd::Crowd& c = sim.crowd();
-  out.tick(sim.tick());
-  out.sim_time(sim.time());
-  auto& agents = out.agents();
-  agents.resize(c.size());
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    AgentState& a = agents[i];
-    a.id(c.id[i]);
-    a.deck(c.deck[i]);
-    a.x(static_cast<float>(c.position[i].x()));
-    a.y(static_cast<float>(c.position[i].y()));
-    a.vx(static_cast<float>(c.velocity[i].x()));
-    a.vy(static_cast<float>(c.velocity[i].y()));
-    a.status(static_cast<uint8_t>(c.status[i]));
+  const std::size_t n = c.size();
+  const std::size_t count = std::max<std::size_t>(1, (n + per_chunk - 1) / per_chunk);
+  chunks.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    AgentFrame& f = chunks[k];
+    const std::size_t first = k * per_chunk, last = std::min(n, first + per_chunk);
+    f.chunk(static_cast<uint16_t>(k));
+    f.chunks(static_cast<uint16_t>(count));
+    f.tick(sim.tick());
+    f.sim_time(sim.time());
+    f.stamp_ns(stamp_ns);
+    f.first(static_cast<uint32_t>(first));
+    f.total(static_cast<uint32_t>(n));
+    auto& agents = f.agents();
+    agents.resize(last - first);
+    for (std::size_t id = first; id < last; ++id) {
+      const std::size_t i = sim.slot_of(static_cast<std::uint32_t>(id));
+      AgentState& a = agents[id - first];
+      a.id(static_cast<uint32_t>(id));
+      a.deck(c.deck[i]);
+      a.x(static_cast<float>(c.position[i].x()));
+      a.y(static_cast<float>(c.position[i].y()));
+      a.vx(static_cast<float>(c.velocity[i].x()));
+      a.vy(static_cast<float>(c.velocity[i].y()));
+      a.status(static_cast<uint8_t>(c.status[i]));
+      std::uint8_t flags = 0;
+      if (c.role[i] == crowd::AgentRole::Avatar) flags |= kFlagAvatar;
+      if (c.role[i] == crowd::AgentRole::Crew) flags |= kFlagCrew;
+      if (c.on_stair[i] != crowd::kNoStair) flags |= kFlagOnStair;
+      a.flags(flags);
+    }
   }
 }
 

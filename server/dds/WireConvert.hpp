@@ -1,12 +1,27 @@
 #pragma once
 /// From the core's state to the wire's types.
+#include <cstdint>
+#include <vector>
+
 #include <velosPubSubTypes.h>
 
 #include "common/crowd/Simulation.hpp"
+#include "idl/transport/Topics.hpp"
 
 namespace velos::server {
 
-void to_wire(const crowd::Simulation& sim, AgentFrame& out);
+/// AgentState.flags bits.
+inline constexpr std::uint8_t kFlagAvatar = 1;
+inline constexpr std::uint8_t kFlagCrew = 2;
+inline constexpr std::uint8_t kFlagOnStair = 4;
+
+/// The tick's agents in id order, split into chunks of at most `per_chunk` (at least one chunk,
+/// empty for an empty crowd). `stamp_ns` goes into every chunk.
+void to_wire(const crowd::Simulation& sim, std::uint64_t stamp_ns, std::vector<AgentFrame>& chunks,
+             std::size_t per_chunk = transport::kAgentsPerChunk);
 void to_wire(const crowd::Simulation& sim, ShipState& out);
+
+/// CLOCK_MONOTONIC in ns: the same clock in every process of this host.
+[[nodiscard]] std::uint64_t monotonic_ns();
 
 }  // namespace velos::server

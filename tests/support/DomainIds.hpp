@@ -8,4 +8,6 @@ inline constexpr std::uint32_t kSessionViewUnit = 101;
 inline constexpr std::uint32_t kServerClientSession = 102;
 inline constexpr std::uint32_t kServerClientSessionUdp = 103;
 inline constexpr std::uint32_t kLateClient = 104;
+inline constexpr std::uint32_t kDiscoveryServer = 105;
+inline constexpr std::uint32_t kDiscoveryServerAbsent = 106;
 }  // namespace velos::test::domain

@@ -13,8 +13,8 @@ TEST(SessionView, SeesSessionAndNewestFrame) {
   po.domain = test::domain::kSessionViewUnit;
   transport::Participant server(po);
   transport::Participant client(po);
-  transport::Writer<SessionInfoPubSubType> session(server, transport::kSessionTopic, transport::session_writer_qos());
-  transport::Writer<AgentFramePubSubType> frames(server, transport::kAgentsTopic, transport::stream_writer_qos());
+  transport::Writer<SessionInfoPubSubType> session(server, transport::kSessionTopic, transport::kSessionQos);
+  transport::Writer<AgentFramePubSubType> frames(server, transport::kAgentsTopic, transport::kStreamQos);
   client::SessionView view(client);
   // Both sides must have matched: a best-effort sample reaches only a reader that knows its writer.
   ASSERT_TRUE(transport::wait_until([&] { return frames.matched() == 1 && session.matched() == 1 &&
@@ -26,12 +26,14 @@ TEST(SessionView, SeesSessionAndNewestFrame) {
   info.status(SessionStatus::SESSION_RUNNING);
   ASSERT_TRUE(session.write(info));
   AgentFrame f;
+  f.chunks(1);
+  f.total(3);
   f.agents().resize(3);
   for (std::uint64_t tick = 1; tick <= 3; ++tick) {
     f.tick(tick);
     ASSERT_TRUE(frames.write(f));
   }
-  ASSERT_TRUE(transport::wait_until([&] { view.poll(); return view.frame() && view.frame()->tick() == 3; },
+  ASSERT_TRUE(transport::wait_until([&] { view.poll(); return view.frame() && view.frame()->tick == 3; },
                               std::chrono::seconds(5)));
   ASSERT_TRUE(view.session());
   EXPECT_EQ(view.session()->scene(), "box");

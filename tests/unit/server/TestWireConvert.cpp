@@ -24,8 +24,12 @@ TEST(WireConvert, FrameCarriesEveryAgent) {
   cfg.dt = 0.1;
   crowd::Simulation sim(std::move(c), {m}, std::make_shared<ship::StillWater>(), cfg);
   sim.step();
-  AgentFrame f;
-  server::to_wire(sim, f);
+  std::vector<AgentFrame> chunks;
+  server::to_wire(sim, 77, chunks);
+  ASSERT_EQ(chunks.size(), 1u);
+  const AgentFrame& f = chunks[0];
+  EXPECT_EQ(f.stamp_ns(), 77u);
+  EXPECT_EQ(f.total(), 3u);
   EXPECT_EQ(f.tick(), 1u);
   EXPECT_DOUBLE_EQ(f.sim_time(), 0.1);
   ASSERT_EQ(f.agents().size(), 3u);
@@ -36,4 +40,34 @@ TEST(WireConvert, FrameCarriesEveryAgent) {
     EXPECT_FLOAT_EQ(f.agents()[i].vy(), static_cast<float>(sim.crowd().velocity[i].y()));
     EXPECT_EQ(f.agents()[i].status(), static_cast<uint8_t>(crowd::AgentStatus::Moving));
   }
+}
+
+// A large crowd's tick is split into chunks under the 64 KB that best-effort samples must stay
+// below; together they carry every agent once, in id order, each chunk knowing the whole.
+TEST(WireConvert, LargeCrowdIsSplitIntoChunksUnder64KB) {
+  crowd::Crowd c;
+  for (int i = 0; i < 4500; ++i) {
+    crowd::AgentSpec a;
+    a.position = Vec2(0.01 * i, 0.0);
+    a.goal = Vec2(100, 0);
+    c.add(a);
+  }
+  crowd::Mind m;
+  m.behaviours = {{crowd::BehaviourKind::Seek, 1.0, {}}};
+  crowd::Simulation sim(std::move(c), {m}, std::make_shared<ship::StillWater>(), {});
+  std::vector<AgentFrame> chunks;
+  server::to_wire(sim, 1, chunks);
+  ASSERT_EQ(chunks.size(), 3u);
+  std::uint32_t next = 0;
+  AgentFramePubSubType type;
+  for (std::size_t k = 0; k < chunks.size(); ++k) {
+    EXPECT_EQ(chunks[k].chunk(), k);
+    EXPECT_EQ(chunks[k].chunks(), 3u);
+    EXPECT_EQ(chunks[k].first(), next);
+    EXPECT_EQ(chunks[k].total(), 4500u);
+    for (const auto& a : chunks[k].agents()) EXPECT_EQ(a.id(), next++);
+    AgentFrame copy = chunks[k];
+    EXPECT_LT(type.getSerializedSizeProvider(&copy)(), 64u * 1024u);
+  }
+  EXPECT_EQ(next, 4500u);
 }

@@ -1,0 +1,30 @@
+#pragma once
+/// A script's view of a live session: the runner's Session over a SessionClient. Quantities come
+/// from the newest whole frame (agents that are not avatars), the session state and the events.
+#include <cstdint>
+#include <string_view>
+
+#include "client/script/ScriptRunner.hpp"
+#include "client/session/SessionClient.hpp"
+
+namespace velos::client {
+
+class ScriptedSession final : public script::Session {
+ public:
+  explicit ScriptedSession(SessionClient& client);
+
+  void perform(const script::Action& a) override;
+  bool advance(std::chrono::milliseconds budget) override;
+  [[nodiscard]] double value(std::string_view name) const override;
+  [[nodiscard]] bool flag(std::string_view name) const override;
+
+ private:
+  void count(const Event& e);
+  void count(const WholeFrame& f);
+
+  SessionClient& client_;
+  std::uint64_t mii_{0}, events_{0};
+  std::uint64_t agents_{0}, arrived_{0}, moving_{0}, interrupted_{0}, waiting_{0};
+};
+
+}  // namespace velos::client

@@ -1,0 +1,39 @@
+#include "idl/transport/Topics.hpp"
+
+namespace velos::transport {
+
+namespace fdds = eprosima::fastdds::dds;
+
+namespace {
+
+template <typename Qos>
+void apply(const TopicQos& t, Qos& q) {
+  q.reliability().kind = t.reliability == Reliability::Reliable ? fdds::RELIABLE_RELIABILITY_QOS
+                                                                : fdds::BEST_EFFORT_RELIABILITY_QOS;
+  q.durability().kind = t.durability == Durability::TransientLocal ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS
+                                                                   : fdds::VOLATILE_DURABILITY_QOS;
+  q.history().kind = t.keep_all ? fdds::KEEP_ALL_HISTORY_QOS : fdds::KEEP_LAST_HISTORY_QOS;
+  q.history().depth = t.depth;
+  q.resource_limits().max_instances = t.instances;
+  q.resource_limits().max_samples_per_instance = t.depth;
+  q.resource_limits().max_samples = t.instances * t.depth;
+}
+
+}  // namespace
+
+fdds::DataWriterQos writer_qos(const TopicQos& t) {
+  fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
+  apply(t, q);
+  // A full keep-all history blocks write() for at most this long, then the write fails (and is
+  // counted): a stalled recorder must not stall the simulation.
+  q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(0, 20'000'000);
+  return q;
+}
+
+fdds::DataReaderQos reader_qos(const TopicQos& t) {
+  fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
+  apply(t, q);
+  return q;
+}
+
+}  // namespace velos::transport

@@ -1,0 +1,126 @@
+#include "server/session/LiveSession.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include "common/app/CliMain.hpp"
+#include "server/dds/SessionPublisher.hpp"
+#include "server/dds/WireConvert.hpp"
+#include "server/recorder/SessionRecording.hpp"
+
+namespace velos::server {
+
+using Clock = std::chrono::steady_clock;
+
+std::uint64_t publish_interval(double rate, double dt) {
+  return static_cast<std::uint64_t>(std::max(1.0, std::round(1.0 / (rate * dt))));
+}
+
+int run_live_session(SessionHost& host, transport::Participant& participant, const LiveOptions& o,
+                     const std::atomic<bool>& stop) {
+  SessionPublisher pub(participant);
+  InputIntake intake(participant, o.intake);
+  std::optional<SessionWriter> rec;
+  if (o.record) {
+    rec.emplace(*o.record, o.meta);
+    rec->set_meta("publish_every", std::to_string(o.publish_every));
+  }
+  auto publish_info = [&] { pub.publish_session(host.session_info()); };
+  auto flush_events = [&] {
+    auto events = host.take_events();
+    if (events.empty()) return;
+    pub.publish_events(events);
+    if (rec) rec->events(events);
+  };
+  // A frame is recorded with the state at its tick before that tick's inputs (the replay's rule).
+  auto publish_frame = [&](bool record) {
+    pub.publish_frame(host.sim(), monotonic_ns());
+    if (record && rec) rec->frame(host.resets(), pub.last_frame());
+  };
+
+  publish_info();
+  if (o.wait_subscribers > 0) {
+    std::fprintf(stderr, "velos-server: waiting for %d subscriber(s)\n", o.wait_subscribers);
+    const bool joined = transport::wait_until(
+        [&] { return stop || (pub.frame_subscribers() >= o.wait_subscribers && pub.session_subscribers() >= o.wait_subscribers); },
+        std::chrono::milliseconds(static_cast<long>(o.wait_timeout * 1000)));
+    if (!joined) {
+      std::fprintf(stderr, "velos-server: no %d subscriber(s) joined within %.1f s\n", o.wait_subscribers, o.wait_timeout);
+      return app::kExitFailure;
+    }
+  }
+  publish_frame(true);
+  host.take_frame_request();
+
+  std::vector<Input> inputs;
+  std::vector<Rejection> rejected;
+  bool anchored = false;
+  std::uint64_t generation = host.generation();
+  Clock::time_point wall0;
+  double sim0 = 0.0;
+  auto last_info = Clock::now(), last_commit = Clock::now();
+  while (!host.finished() && !stop) {
+    const auto now = Clock::now();
+    intake.poll(now, inputs, rejected);
+    for (const auto& r : rejected) host.reject(r.participant, r.client, r.topic, r.why);
+    for (const auto& in : inputs) {
+      if (rec) rec->input(host.resets(), host.sim().tick(), in);
+      host.apply(in);
+    }
+    for (std::uint32_t p : intake.timed_out(host.participants(), now)) {
+      if (rec) rec->timeout(host.resets(), host.sim().tick(), p);
+      host.time_out(p);
+    }
+    if (host.generation() != generation) {  // a reset or a new speed: the clock starts again
+      generation = host.generation();
+      anchored = false;
+    }
+    if (host.take_frame_request()) publish_frame(false);  // a late joiner sees the crowd at once
+
+    const double sim_before = host.sim().time();
+    const bool stepped = host.step();
+    if (stepped && (host.sim().tick() % o.publish_every == 0 || host.finished())) publish_frame(true);
+    flush_events();
+    if (host.take_info_changed() || now - last_info > std::chrono::seconds(1)) {
+      publish_info();
+      last_info = now;
+    }
+    if (rec && now - last_commit > std::chrono::seconds(1)) {
+      rec->commit();
+      last_commit = now;
+    }
+    if (!stepped) {  // paused or waiting: idle on the inputs
+      anchored = false;
+      intake.wait(std::chrono::milliseconds(10));
+    } else if (host.speed() > 0.0) {
+      if (!anchored) {
+        wall0 = now;
+        sim0 = sim_before;
+        anchored = true;
+      }
+      std::this_thread::sleep_until(wall0 + std::chrono::duration_cast<Clock::duration>(
+                                                std::chrono::duration<double>((host.sim().time() - sim0) / host.speed())));
+    }
+  }
+  if (!host.finished()) {
+    // Stopped by a signal: the last state is recorded like any other.
+    publish_frame(host.sim().tick() % o.publish_every != 0);
+  }
+  flush_events();
+  SessionInfo last = host.session_info();
+  last.status(SessionStatus::SESSION_FINISHED);
+  pub.publish_session(last);
+  if (rec) rec->close();
+  if (!pub.flush(std::chrono::seconds(2)))
+    std::fprintf(stderr, "velos-server: not every subscriber acknowledged the end of the session\n");
+  const auto& st = pub.stats();
+  std::fprintf(stderr, "velos-server: finished at tick %llu (t = %.2f s), %zu/%zu arrived, %llu frames published%s\n",
+               static_cast<unsigned long long>(host.sim().tick()), host.sim().time(), host.sim().crowd().arrived_count(),
+               host.sim().crowd().size() - host.sim().avatar_count(), static_cast<unsigned long long>(st.frames),
+               st.failed_writes ? ", some writes failed (dropped)" : "");
+  return app::kExitOk;
+}
+
+}  // namespace velos::server

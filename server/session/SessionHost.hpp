@@ -1,0 +1,116 @@
+#pragma once
+/// The authoritative session, without the transport: the scene's run, its participants and their
+/// avatars, and every input applied at a tick boundary. What the server runs live and what a
+/// replay runs again from a recording: the same inputs at the same ticks give the same state.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <velosPubSubTypes.h>
+
+#include "common/scene/ScenarioRun.hpp"
+#include "common/scene/Scene.hpp"
+#include "common/scene/World.hpp"
+
+namespace velos::server {
+
+/// Everything a client can ask of the server.
+using Input = std::variant<Join, Leave, AvatarInput, CrewAction, SessionControl>;
+
+/// The topic an input came on (velos/join, ...), for messages and the recording.
+[[nodiscard]] const char* topic_of(const Input& input);
+/// The participant an input claims to come from (0 for a Join).
+[[nodiscard]] std::uint32_t sender_of(const Input& input);
+/// A one-line description of an input, for logs and the recording.
+[[nodiscard]] std::string describe(const Input& input);
+
+struct HostOptions {
+  std::uint64_t seed{1};
+  bool wait_start{false};        ///< start in SESSION_WAITING until a designer sends START
+  double avatar_speed{1.5};      ///< m/s: the fastest an avatar moves
+  std::uint32_t max_participants{64};
+  double speed{1.0};             ///< simulated s per wall-clock s; 0: as fast as possible
+  unsigned threads{1};           ///< for the crowd's step (results do not depend on it)
+};
+
+class SessionHost {
+ public:
+  /// Builds the scene's world and its run for `options.seed`. Throws scene::InputError.
+  SessionHost(scene::Scene scene, HostOptions options);
+
+  /// Applies `input` now, between ticks. A bad input changes nothing and makes an EVENT_REJECTED
+  /// saying why; nothing a client sends can make this throw.
+  void apply(const Input& input);
+  /// Removes a participant that stopped sending (the transport decides when): as a Leave.
+  void time_out(std::uint32_t participant);
+  /// One tick, if the session is running or steps are pending (CONTROL_STEP while paused).
+  /// Returns true if it stepped.
+  bool step();
+  /// An event made outside the host (the transport's rejections), numbered in sequence.
+  void reject(std::uint32_t participant, const std::string& client, const std::string& subject,
+              const std::string& why);
+
+  [[nodiscard]] bool wants_step() const;
+  [[nodiscard]] bool finished() const { return status_ == SessionStatus::SESSION_FINISHED; }
+  [[nodiscard]] SessionStatus status() const { return status_; }
+  /// Simulated seconds per wall-clock second requested (live sessions); 0: as fast as possible.
+  [[nodiscard]] double speed() const { return speed_; }
+  [[nodiscard]] const crowd::Simulation& sim() const { return run_->sim; }
+  [[nodiscard]] const scene::Scene& scene() const { return scene_; }
+  [[nodiscard]] std::uint64_t seed() const { return seed_; }
+  [[nodiscard]] const std::vector<ParticipantInfo>& participants() const { return participants_; }
+  [[nodiscard]] const ParticipantInfo* participant(std::uint32_t id) const;
+  [[nodiscard]] SessionInfo session_info() const;
+  /// Events since the last call, in order.
+  std::vector<Event> take_events();
+  /// True once after something that a late joiner needs a fresh frame for (a join, a reset).
+  bool take_frame_request();
+  /// True once after the session's state (status, participants, sea state) changed.
+  bool take_info_changed();
+  /// Set by a bump of the session (reset, stop): the loop re-anchors its clock.
+  [[nodiscard]] std::uint64_t generation() const { return generation_; }
+  /// How many times the session was reset: its ticks start again from 0 at each reset.
+  [[nodiscard]] std::uint32_t resets() const { return resets_; }
+
+ private:
+  void on_join(const Join& j);
+  void on_leave(const Leave& l);
+  void on_avatar(const AvatarInput& a);
+  void on_crew(const CrewAction& c);
+  void on_control(const SessionControl& c);
+  void remove(std::uint32_t participant, const char* why);
+  void rebuild_run(std::uint64_t seed);
+  void spawn_avatar(ParticipantInfo& p);
+  void set_sea_state(double hs, double tp, double heading_rad);
+  /// The participant `id`, or nullptr with a rejection made.
+  const ParticipantInfo* sender(std::uint32_t id, const char* topic);
+  Event& emit(EventKind kind, std::uint32_t participant = 0, std::int32_t agent = -1);
+  void reject_input(const Input& input, const std::string& why);
+  void collect_simulation_events();
+  [[nodiscard]] std::uint16_t deck_for(const ParticipantInfo& p, std::int32_t deck) const;
+
+  scene::Scene scene_;
+  HostOptions options_;
+  scene::World world_;
+  std::unique_ptr<scene::Run> run_;  // a Simulation does not move: replaced whole on a reset
+  std::uint64_t seed_;
+  SessionStatus status_;
+  double speed_;
+  std::uint64_t steps_pending_{0};
+  std::vector<ParticipantInfo> participants_;  // present ones, in id order
+  std::uint32_t next_participant_{1};
+  std::uint64_t next_event_{1};
+  std::vector<Event> events_;
+  bool frame_request_{true};
+  bool info_changed_{true};
+  std::uint64_t generation_{0};
+  std::uint32_t resets_{0};
+  double hs_{0.0}, tp_{0.0}, heading_{0.0};
+  std::map<std::string, std::vector<std::uint32_t>> groups_;  // population name -> agent ids
+};
+
+}  // namespace velos::server
