@@ -44,6 +44,10 @@ velos_test(test_integration integration TIMEOUT 240
           integration/TestVelosMotionCli.cpp integration/TestCrowdNavigation.cpp integration/TestVelosSimBatch.cpp
   LIBS velos_common nlohmann_json::nlohmann_json)
 add_dependencies(test_integration velos-sim velos-server velos-client velos-motion)
+velos_test(test_sessions integration TIMEOUT 240
+  SOURCES integration/TestMultiUserSession.cpp integration/TestSessionClients.cpp
+  LIBS velos_client SQLite::SQLite3 nlohmann_json::nlohmann_json)
+add_dependencies(test_sessions velos-server velos-client)
 velos_test(test_discovery integration TIMEOUT 120 SOURCES integration/TestDiscoveryServer.cpp LIBS velos_dds)
 
 velos_test(test_verification verification TIMEOUT 300
@@ -61,3 +65,14 @@ velos_warnings(velos-bench)
 add_test(NAME integration.bench.runs
          COMMAND velos-bench --benchmark_min_time=0.01 --benchmark_filter=BM_PointBatch/1000$)
 set_tests_properties(integration.bench.runs PROPERTIES LABELS integration TIMEOUT 60)
+
+# velos-session-bench: frame latency, step time beside a slow subscriber and a reliable recorder,
+# between processes over shared memory; figures in docs/session-performance.md. Run by hand
+# (build/tests/velos-session-bench); CI only checks that a short run works.
+add_executable(velos-session-bench bench/BenchSessionLatency.cpp)
+target_link_libraries(velos-session-bench PRIVATE velos_server velos_client velos_test_support CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(velos-session-bench PRIVATE VELOS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+velos_warnings(velos-session-bench)
+add_test(NAME integration.session_bench.runs COMMAND velos-session-bench --quick)
+set_tests_properties(integration.session_bench.runs PROPERTIES LABELS integration TIMEOUT 120)

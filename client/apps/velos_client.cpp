@@ -1,5 +1,6 @@
 // velos-client: a headless client. Joins a session on this host with a role, runs a script
 // against it (for CI) or follows it, and prints a JSON summary line at the end.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -98,7 +99,7 @@ int run(const Options& o) {
   };
 
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.timeout));
-  if (!client.join(o.name, role, std::chrono::milliseconds(static_cast<long>(o.join_timeout * 1000)))) {
+  if (!client.join(o.name, role, std::chrono::milliseconds(static_cast<long>(std::min(o.join_timeout, o.timeout) * 1000)))) {
     std::fprintf(stderr, "velos-client: cannot join on domain %u: %s\n", o.domain, client.failure().c_str());
     return app::kExitFailure;
   }
@@ -125,6 +126,7 @@ int run(const Options& o) {
     }
   }
   client.poll();
+  const std::uint32_t participant_id = client.participant_id();
   if (!client.view().finished()) client.leave();
   if (frames_csv) frames_csv->flush();
 
@@ -132,7 +134,7 @@ int run(const Options& o) {
   j["name"] = o.name;
   j["role"] = o.role;
   j["domain"] = o.domain;
-  j["participant"] = client.participant_id();
+  j["participant"] = participant_id;
   j["frames"] = client.view().frames_received();
   j["frames_missed"] = client.view().frames().missed();
   j["events"] = client.view().events_received();

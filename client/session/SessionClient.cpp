@@ -44,7 +44,7 @@ bool parse_role(const std::string& name, Role& out) {
 
 SessionClient::SessionClient(transport::Participant& p, ViewOptions view)
     : view_(p, view),
-      join_(p, transport::kJoinTopic, transport::kJoinQos),
+      join_(p, transport::kJoinTopic, transport::kJoinWriterQos),
       leave_(p, transport::kLeaveTopic, transport::kInputQos),
       heartbeat_(p, transport::kHeartbeatTopic, transport::kHeartbeatQos),
       avatar_writer_(p, transport::kAvatarTopic, transport::kInputQos),

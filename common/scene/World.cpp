@@ -1,6 +1,7 @@
 #include "common/scene/World.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "common/nav/Polygon.hpp"
@@ -22,7 +23,10 @@ nav::NavMesh cached_navmesh(const DeckSpec& d, const nav::TriangleMesh& mesh, co
   for (const auto& door : s.topology.doors)
     if (door.deck == d.id) zones.push_back({door.name, door.min, door.max});
   const std::uint64_t key = nav::NavMesh::cache_key(mesh, s.geometry.navmesh, zones);
-  const fs::path cache = fs::path(d.mesh.string() + ".navmesh");
+  // The key is in the name, so scenes that share a mesh with different doors keep a cache each.
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(key));
+  const fs::path cache = fs::path(d.mesh.string() + "." + hex + ".navmesh");
   if (auto hit = nav::NavMesh::load(cache, key)) return std::move(*hit);
   nav::NavMesh built = nav::NavMesh::build(mesh, s.geometry.navmesh, zones);
   try {
@@ -89,6 +93,19 @@ void build_motion(const Scene& s, World& w) {
 
 namespace {
 
+/// A door closed at the start may be opened while the scene runs (a crew member in a session):
+/// reachability is judged with every door open, and the doors are put back as they were.
+bool reachable_with_doors_open(nav::DeckNavigation& nav, const nav::Topology& t, std::uint16_t from_deck, const Vec2& from,
+                               std::uint16_t to_deck, const Vec2& to) {
+  if (nav.plan_leg(from_deck, from, to_deck, to)) return true;
+  std::vector<std::string> opened;
+  for (const auto& d : t.doors)
+    if (nav.set_door_open(d.name, true)) opened.push_back(d.name);
+  const bool ok = nav.plan_leg(from_deck, from, to_deck, to).has_value();
+  for (const auto& name : opened) nav.set_door_open(name, false);
+  return ok;
+}
+
 const nav::Area* find_area(const Scene& s, const std::string& name) {
   for (const auto& a : s.topology.areas)
     if (a.name == name) return &a;
@@ -130,9 +147,9 @@ World build_world(const Scene& s, const World* share) {
     if (!w.navigation->walkable(to_deck, to, 0.5))
       throw InputError(s.file, pop.target_where.line, pop.target_where.column, "the target " + pop.target + " of population " + pop.name + " is not on a walkable area",
                        "a target on the deck's floor");
-    if (!w.navigation->plan_leg(from_deck, from, to_deck, to))
+    if (!reachable_with_doors_open(*w.navigation, s.topology, from_deck, from, to_deck, to))
       throw InputError(s.file, pop.target_where.line, pop.target_where.column, "the target " + pop.target + " of population " + pop.name + " cannot be reached from " + pop.start,
-                       "a target connected to the start by open doors and stairs");
+                       "a target connected to the start by doors (open or closed) and stairs");
   }
   return w;
 }

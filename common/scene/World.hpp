@@ -23,7 +23,7 @@ struct World {
 };
 
 /// Builds the world of `scene`: each deck's navigation mesh (from the cache beside its mesh,
-/// `MESH.navmesh`, when the cache matches; else built and cached there, if writable), the wall
+/// `MESH.KEY.navmesh`, KEY the hash of what it is built from, when the cache matches; else built and cached there, if writable), the wall
 /// fields, the demographics and the motion record (a sea state is synthesised once, for
 /// `record_duration` s at the scene's dt). Then checks what needs them, with located errors:
 /// every point and start on its deck's walkable area, every target reachable from its start, a

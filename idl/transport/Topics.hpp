@@ -52,7 +52,9 @@ inline constexpr TopicQos kRecorderQos{Reliability::Reliable, Durability::Volati
 /// Events: every one, a late joiner included, within the bound.
 inline constexpr TopicQos kEventsQos{Reliability::Reliable, Durability::TransientLocal, false, kEventHistory};
 /// Join: reliable and transient-local, so a join written before the server matched still arrives.
-inline constexpr TopicQos kJoinQos{Reliability::Reliable, Durability::TransientLocal, false, 1};
+/// The writer (one per client) keeps its one join; the server's reader keeps every client's.
+inline constexpr TopicQos kJoinWriterQos{Reliability::Reliable, Durability::TransientLocal, false, 1};
+inline constexpr TopicQos kJoinReaderQos{Reliability::Reliable, Durability::TransientLocal, true, 256};
 /// Leave, AvatarInput, CrewAction, SessionControl: every input, in order per client.
 inline constexpr TopicQos kInputQos{Reliability::Reliable, Durability::Volatile, true, 256};
 /// Heartbeat: keyed by client; only the newest of each client matters.

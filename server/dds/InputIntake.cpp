@@ -21,7 +21,7 @@ std::uint64_t seq_of(const Input& in) {
 
 InputIntake::InputIntake(transport::Participant& p, IntakeOptions options)
     : options_(options),
-      join_(p, transport::kJoinTopic, transport::kJoinQos),
+      join_(p, transport::kJoinTopic, transport::kJoinReaderQos),
       leave_(p, transport::kLeaveTopic, transport::kInputQos),
       heartbeat_(p, transport::kHeartbeatTopic, transport::kHeartbeatQos),
       avatar_(p, transport::kAvatarTopic, transport::kInputQos),

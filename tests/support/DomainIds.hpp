@@ -10,4 +10,10 @@ inline constexpr std::uint32_t kServerClientSessionUdp = 103;
 inline constexpr std::uint32_t kLateClient = 104;
 inline constexpr std::uint32_t kDiscoveryServer = 105;
 inline constexpr std::uint32_t kDiscoveryServerAbsent = 106;
+inline constexpr std::uint32_t kMultiUserSession = 107;
+inline constexpr std::uint32_t kMultiUserReplay = 108;
+inline constexpr std::uint32_t kLateJoiner = 109;
+inline constexpr std::uint32_t kKilledClient = 110;
+inline constexpr std::uint32_t kBadInputs = 111;
+inline constexpr std::uint32_t kSessionBench = 190;
 }  // namespace velos::test::domain

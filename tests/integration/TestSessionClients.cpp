@@ -1,0 +1,162 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include "client/session/SessionClient.hpp"
+#include "tests/support/DomainIds.hpp"
+#include "tests/support/Process.hpp"
+
+// Clients in this process (the client library), the server in its own, over shared memory.
+
+using namespace std::chrono_literals;
+using namespace velos;
+using velos::test::Process;
+
+namespace {
+
+const std::string kScene = VELOS_SOURCE_DIR "/scenes/ropax-deck5-session";
+
+transport::ParticipantOptions on(std::uint32_t domain, const std::string& name) {
+  transport::ParticipantOptions po;
+  po.domain = domain;
+  po.name = name;
+  return po;
+}
+
+/// Polls `c` until `done()` or `timeout`.
+template <typename Done>
+bool poll_until(client::SessionClient& c, Done done, std::chrono::milliseconds timeout) {
+  return transport::wait_until([&] {
+    c.poll();
+    return done();
+  }, timeout);
+}
+
+const ParticipantInfo* find(const client::SessionClient& c, std::uint32_t id) {
+  if (!c.view().session()) return nullptr;
+  for (const auto& p : c.view().session()->participants())
+    if (p.id() == id) return &p;
+  return nullptr;
+}
+
+}  // namespace
+
+// A client that joins a session long after it started gets the session state and a whole frame
+// of the current tick at once: the session is on a reliable transient-local topic, and the server
+// publishes the current frame when a participant joins, even while it waits for its start.
+TEST(SessionClients, LateJoinerGetsSessionAndFrameAtOnce) {
+  const auto dir = velos::test::fresh_dir("late-joiner");
+  const auto domain = velos::test::domain::kLateJoiner;
+  Process server({VELOS_SERVER, kScene, "--domain", std::to_string(domain), "--wait-start", "--client-timeout", "30"}, dir);
+  transport::Participant p(on(domain, "late"));
+  client::SessionClient early(p);
+  ASSERT_TRUE(early.join("early", Role::ROLE_DESIGNER, 20s)) << early.failure();
+  ASSERT_TRUE(early.control(ControlKind::CONTROL_START));
+  // Let it run a while, then join a second client (its own participant) late.
+  ASSERT_TRUE(poll_until(early, [&] { return early.view().frame() && early.view().frame()->sim_time >= 2.0; }, 20s));
+  ASSERT_TRUE(early.control(ControlKind::CONTROL_PAUSE));
+  ASSERT_TRUE(poll_until(early, [&] { return early.view().session()->status() == SessionStatus::SESSION_PAUSED; }, 10s));
+
+  transport::Participant q(on(domain, "late-2"));
+  client::SessionClient late(q);
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_TRUE(late.join("late", Role::ROLE_OBSERVER, 10s)) << late.failure();
+  ASSERT_TRUE(poll_until(late, [&] { return late.view().frame().has_value(); }, 5s));
+  const auto waited = std::chrono::steady_clock::now() - t0;
+  EXPECT_LT(waited, 2s) << "discovery takes milliseconds here; 2 s is the bound of its worst outliers";
+  ASSERT_TRUE(late.view().session());
+  EXPECT_EQ(late.view().session()->status(), SessionStatus::SESSION_PAUSED);
+  EXPECT_GE(late.view().frame()->sim_time, 2.0);
+  EXPECT_EQ(late.view().frame()->tick, late.view().session()->tick());
+  EXPECT_EQ(late.view().frame()->agents.size(), 17u);  // 16 passengers and the designer's avatar
+  ASSERT_TRUE(early.control(ControlKind::CONTROL_STOP));
+  EXPECT_EQ(server.wait(20s).exit_code, 0);
+}
+
+// A client killed mid-session (SIGKILL: no leave, no goodbye) is removed after the timeout with
+// its avatar, and the server goes on stepping.
+TEST(SessionClients, KilledClientIsRemovedAndServerGoesOn) {
+  const auto dir = velos::test::fresh_dir("killed-client");
+  const auto domain = velos::test::domain::kKilledClient;
+  const std::string d = std::to_string(domain);
+  Process server({VELOS_SERVER, kScene, "--domain", d, "--speed", "2", "--client-timeout", "1.5"}, dir);
+  transport::Participant p(on(domain, "watcher"));
+  client::SessionClient watcher(p);
+  ASSERT_TRUE(watcher.join("watcher", Role::ROLE_DESIGNER, 20s)) << watcher.failure();
+  {
+    std::ofstream(dir / "stay.yaml") << "- wait until: time > 1000\n";
+  }
+  Process victim({VELOS_CLIENT, "--domain", d, "--name", "victim", "--role", "passenger", "--script",
+                  (dir / "stay.yaml").string(), "--timeout", "60"}, dir);
+  std::uint32_t victim_id = 0;
+  std::int32_t victim_avatar = -1;
+  ASSERT_TRUE(poll_until(watcher, [&] {
+    for (const auto& q : watcher.view().session()->participants())
+      if (q.name() == "victim") {
+        victim_id = q.id();
+        victim_avatar = q.avatar();
+      }
+    return victim_id != 0;
+  }, 20s));
+  ASSERT_GE(victim_avatar, 0);
+  // Wait until its avatar is in the frames, then kill it.
+  ASSERT_TRUE(poll_until(watcher, [&] {
+    return watcher.view().frame() && watcher.view().frame()->agents.size() > static_cast<std::size_t>(victim_avatar);
+  }, 10s));
+  victim.kill();
+  const auto killed_at = std::chrono::steady_clock::now();
+  ASSERT_TRUE(poll_until(watcher, [&] { return find(watcher, victim_id) == nullptr; }, 10s))
+      << "the killed client is still a participant";
+  const auto removed_after = std::chrono::steady_clock::now() - killed_at;
+  EXPECT_GT(removed_after, 900ms);  // not before its timeout (1.5 s since its last heartbeat, 0.5 s apart)
+  EXPECT_LT(removed_after, 5s);
+  const std::uint64_t tick = watcher.view().frame()->tick;
+  ASSERT_TRUE(poll_until(watcher, [&] {
+    const auto& f = watcher.view().frame();
+    return f->tick > tick + 10 && f->agents[static_cast<std::size_t>(victim_avatar)].status() == 5;  // removed
+  }, 10s)) << "the server should go on, with the avatar removed";
+  ASSERT_TRUE(watcher.control(ControlKind::CONTROL_STOP));
+  EXPECT_EQ(server.wait(20s).exit_code, 0);
+}
+
+// Bad inputs are rejected with an event that says why, and the server goes on: another's avatar,
+// numbers that are not finite, a role's limits, unknown names.
+TEST(SessionClients, BadInputsAreRejectedWithReasons) {
+  const auto dir = velos::test::fresh_dir("bad-inputs");
+  const auto domain = velos::test::domain::kBadInputs;
+  Process server({VELOS_SERVER, kScene, "--domain", std::to_string(domain), "--wait-start", "--client-timeout", "30"}, dir);
+  transport::Participant p(on(domain, "clients"));
+  client::SessionClient pax(p), obs(p);
+  ASSERT_TRUE(pax.join("pax", Role::ROLE_PASSENGER, 20s)) << pax.failure();
+  ASSERT_TRUE(obs.join("obs", Role::ROLE_OBSERVER, 20s)) << obs.failure();
+
+  auto expect_rejected = [&](client::SessionClient& who, auto send, const std::string& reason) {
+    const auto before = who.rejections();
+    ASSERT_TRUE(send());
+    ASSERT_TRUE(poll_until(who, [&] { return who.rejections() > before; }, 5s)) << "no rejection for: " << reason;
+    EXPECT_NE(who.last_rejection().find(reason), std::string::npos) << who.last_rejection();
+  };
+  AvatarInput other;
+  other.participant(pax.participant_id());
+  other.seq(1000);
+  other.avatar(3);  // a passenger of the crowd, not its avatar
+  expect_rejected(pax, [&] { return pax.send(other); }, "only its own avatar");
+  expect_rejected(pax, [&] { return pax.move(std::numeric_limits<double>::quiet_NaN(), 0.0); }, "not a finite number");
+  expect_rejected(pax, [&] { return pax.crew(CrewActionKind::CREW_OPEN_DOOR, "D3"); }, "may not act as crew");
+  expect_rejected(pax, [&] { return pax.control(ControlKind::CONTROL_PAUSE); }, "only a designer");
+  expect_rejected(obs, [&] { return obs.move(1.0, 0.0); }, "has no avatar");
+  // The server went on: a designer starts it, and the passenger's good input moves its avatar.
+  client::SessionClient boss(p);
+  ASSERT_TRUE(boss.join("boss", Role::ROLE_DESIGNER, 20s)) << boss.failure();
+  ASSERT_TRUE(boss.control(ControlKind::CONTROL_START));
+  ASSERT_TRUE(pax.move(1.0, 0.0));
+  const auto avatar = static_cast<std::size_t>(pax.avatar());
+  ASSERT_TRUE(poll_until(pax, [&] { return pax.view().frame() && pax.view().frame()->agents.size() > avatar; }, 10s));
+  const float x0 = pax.view().frame()->agents[avatar].x();
+  EXPECT_TRUE(poll_until(pax, [&] { return pax.view().frame()->agents[avatar].x() > x0 + 0.5f; }, 10s));
+  EXPECT_EQ(pax.rejections(), 4u);
+  ASSERT_TRUE(boss.control(ControlKind::CONTROL_STOP));
+  EXPECT_EQ(server.wait(20s).exit_code, 0);
+}
