@@ -27,7 +27,7 @@ function(velos_test name label)
 endfunction()
 
 velos_test(test_common unit
-  SOURCES unit/common/TestArrivals.cpp unit/common/TestBehaviours.cpp unit/common/TestNeighbourGrid.cpp
+  SOURCES unit/common/TestArrivals.cpp unit/common/TestAvatars.cpp unit/common/TestBehaviours.cpp unit/common/TestNeighbourGrid.cpp
           unit/common/TestPointKinematics.cpp unit/common/TestSceneLoader.cpp
           unit/common/TestSimulation.cpp unit/common/TestVelocityUpdate.cpp unit/common/TestWallBehaviours.cpp
   LIBS velos_common)

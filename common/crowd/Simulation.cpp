@@ -100,6 +100,9 @@ void Simulation::resize_scratch() {
   guide_factor_.resize(n, 1.0);
   next_plan_time_.resize(n, 0.0);
   next_velocity_.resize(n, Vec2::Zero());
+  apart_velocity_.resize(n, Vec2::Zero());
+  fastest_ = 0.0;
+  for (double v : crowd_.max_speed) fastest_ = std::max(fastest_, v);
   next_wander_angle_.resize(n, 0.0);
   next_rng_state_.resize(n, 0);
   followers_.resize(n);
@@ -206,6 +209,11 @@ void Simulation::step() {
   apply_ship_motion_effects();
   guide_groups();
   pool_.parallel_for(crowd_.size(), [this](std::size_t b, std::size_t e) { compute_next_velocities(b, e); });
+  if (config_.body_radius > 0.0)
+    for (int pass = 0; pass < config_.body_passes; ++pass) {
+      pool_.parallel_for(crowd_.size(), [this](std::size_t b, std::size_t e) { keep_bodies_apart(b, e); });
+      std::swap(next_velocity_, apart_velocity_);
+    }
   commit_and_detect_arrivals();
   ++tick_;
 }
@@ -422,6 +430,44 @@ void Simulation::compute_next_velocities(std::size_t begin, std::size_t end) {
       }
     }
     next_velocity_[i] = integrate_velocity(a.velocity, f, crowd_.max_force[i], a.max_speed, dt);
+  }
+}
+
+void Simulation::keep_bodies_apart(std::size_t begin, std::size_t end) {
+  // Every body is where its velocity takes it this tick; a walker whose disc would overlap
+  // another's is moved out along the line between the centres: half the overlap if the other
+  // walks too (it moves out the other half), all of it if the other stands, waits or is an
+  // avatar. Each pass works from the tentative positions the last left, the same for any thread
+  // count; where several press at once, a few passes settle what one leaves.
+  const double dt = config_.dt;
+  const double contact = 2.0 * config_.body_radius;
+  const double reach = std::min(grid_cell(minds_, config_.effects), contact + 2.0 * fastest_ * dt);
+  const Neighbours around{crowd_.position, crowd_.velocity, crowd_.deck, crowd_.group, grid_};
+  auto walks = [&](std::size_t j) {
+    return crowd_.status[j] == AgentStatus::Moving && crowd_.role[j] != AgentRole::Avatar && crowd_.on_stair[j] == kNoStair;
+  };
+  for (std::size_t i = begin; i < end; ++i) {
+    apart_velocity_[i] = next_velocity_[i];
+    if (!on_deck_[i] || !walks(i)) continue;
+    const Vec2 pi = crowd_.position[i] + next_velocity_[i] * dt;
+    const AgentView a{i, crowd_.position[i], crowd_.velocity[i], crowd_.max_speed[i], 1.0, crowd_.deck[i], 0, crowd_.goal[i]};
+    Vec2 shift = Vec2::Zero();
+    around.for_each_near(a, reach, [&](std::uint32_t j, const Vec2& pj_now) {
+      const Vec2 pj = pj_now + next_velocity_[j] * dt;
+      const Vec2 away = pi - pj;
+      const double d = away.norm();
+      if (d >= contact) return;
+      // Coincident centres: apart along x, the lower slot to -x, so that the two go opposite ways.
+      const Vec2 dir = d > 1e-9 ? Vec2(away / d) : Vec2(i < j ? -1.0 : 1.0, 0.0);
+      shift += dir * ((contact - d) * (walks(j) ? 0.5 : 1.0));
+    });
+    if (shift.isZero()) continue;
+    Vec2 v = next_velocity_[i] + shift / dt;
+    if (const double s = v.norm(); s > crowd_.max_speed[i]) v *= crowd_.max_speed[i] / s;
+    // Never out of the deck: a push towards a wall stops at it (the push is dropped).
+    const nav::DistanceField* walls = navigation_ ? navigation_->walls(crowd_.deck[i]) : nullptr;
+    if (walls && walls->distance(crowd_.position[i] + v * dt) <= 0.0) continue;
+    apart_velocity_[i] = v;
   }
 }
 

@@ -27,6 +27,10 @@ struct SimulationConfig {
   double replan_interval{1.0};    ///< s between tries for an agent that has no route
   double crew_wait_distance{3.0}; ///< m: a guiding crew member slows when a follower is farther, stops at twice it
   bool alarm_at_start{true};      ///< else agents wait for sound_alarm()
+  /// m: people are discs of this radius that do not overlap (a walker whose step would enter
+  /// another's body is moved out of it, docs/model.md); 0 leaves only the soft Separation.
+  double body_radius{0.0};
+  int body_passes{3};             ///< passes of the non-overlap correction per tick
   /// Every so many ticks the agents' slots are reordered by position (neighbour-grid cell order),
   /// so that neighbours on deck are neighbours in memory; 0 never. Only for crowds of at least
   /// `reorder_min_agents`: smaller ones fit in the cache anyway.
@@ -103,6 +107,7 @@ class Simulation {
   void apply_ship_motion_effects();
   void guide_groups();
   void compute_next_velocities(std::size_t begin, std::size_t end);
+  void keep_bodies_apart(std::size_t begin, std::size_t end);
   void commit_and_detect_arrivals();
   void start_stair(std::size_t slot);
   void walk_stair(std::size_t slot, double dt);
@@ -126,6 +131,8 @@ class Simulation {
   std::vector<double> deck_z_;  // by deck id
   std::vector<double> next_plan_time_;
   std::vector<Vec2> next_velocity_;
+  std::vector<Vec2> apart_velocity_;  // next_velocity_ after keep_bodies_apart
+  double fastest_{0.0};               // the largest max_speed, m/s
   std::vector<double> next_wander_angle_;
   std::vector<std::uint64_t> next_rng_state_;
   std::vector<std::vector<std::uint32_t>> followers_;  // by id, of ids

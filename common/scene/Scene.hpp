@@ -97,6 +97,7 @@ struct Scene {
   double duration{300.0};     ///< s: the run stops then even if not everyone has arrived
   std::uint64_t seed{1};
   double sample_interval{0.5};  ///< s between trajectory samples and density samples
+  double body_radius{0.2};      ///< m: people are discs that do not overlap; 0: only soft separation
   GeometrySpec geometry;
   nav::Topology topology;
   std::map<std::string, NamedPoint> points;

@@ -93,8 +93,7 @@ void build_motion(const Scene& s, World& w) {
 
 namespace {
 
-/// A door closed at the start may be opened while the scene runs (a crew member in a session):
-/// reachability is judged with every door open, and the doors are put back as they were.
+/// Reachability with every door open; the doors are put back as they were.
 bool reachable_with_doors_open(nav::DeckNavigation& nav, const nav::Topology& t, std::uint16_t from_deck, const Vec2& from,
                                std::uint16_t to_deck, const Vec2& to) {
   if (nav.plan_leg(from_deck, from, to_deck, to)) return true;
@@ -114,7 +113,7 @@ const nav::Area* find_area(const Scene& s, const std::string& name) {
 
 }  // namespace
 
-World build_world(const Scene& s, const World* share) {
+World build_world(const Scene& s, const World* share, bool doors_may_open) {
   World w;
   w.navigation = build_navigation(s);
   if (share) {
@@ -147,9 +146,11 @@ World build_world(const Scene& s, const World* share) {
     if (!w.navigation->walkable(to_deck, to, 0.5))
       throw InputError(s.file, pop.target_where.line, pop.target_where.column, "the target " + pop.target + " of population " + pop.name + " is not on a walkable area",
                        "a target on the deck's floor");
-    if (!reachable_with_doors_open(*w.navigation, s.topology, from_deck, from, to_deck, to))
+    if (doors_may_open ? !reachable_with_doors_open(*w.navigation, s.topology, from_deck, from, to_deck, to)
+                       : !w.navigation->plan_leg(from_deck, from, to_deck, to))
       throw InputError(s.file, pop.target_where.line, pop.target_where.column, "the target " + pop.target + " of population " + pop.name + " cannot be reached from " + pop.start,
-                       "a target connected to the start by doors (open or closed) and stairs");
+                       doors_may_open ? "a target connected to the start by doors (open or closed) and stairs"
+                                      : "a target connected to the start by open doors and stairs (velos-server lets closed doors be opened)");
   }
   return w;
 }

@@ -32,7 +32,11 @@ struct World {
 /// The navigation is not thread-safe (its Detour queries keep state): a thread running runs of
 /// its own needs a world of its own. `share` (if given, a world of the same scene) lends its
 /// motion record and demographics, so that only the navigation is built again.
-World build_world(const Scene& scene, const World* share = nullptr);
+///
+/// `doors_may_open`: a target behind a door closed at the start is reachable, because someone
+/// may open it (a crew member in a live session); without, it is an error (a batch run has
+/// nobody to open it).
+World build_world(const Scene& scene, const World* share = nullptr, bool doors_may_open = false);
 
 /// Builds (again) only the ship's motion record of `scene` into `world`: for a session whose sea
 /// state changes while it runs. The record of an RAO scene is synthesised (a few tenths of a s).

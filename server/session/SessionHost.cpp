@@ -83,7 +83,7 @@ std::string describe(const Input& input) {
 SessionHost::SessionHost(scene::Scene scene, HostOptions options)
     : scene_(std::move(scene)),
       options_(options),
-      world_(scene::build_world(scene_)),
+      world_(scene::build_world(scene_, nullptr, /*doors_may_open=*/true)),
       run_(new scene::Run(scene::make_run(scene_, world_, options.seed, options.threads))),
       seed_(options.seed),
       status_(options.wait_start ? SessionStatus::SESSION_WAITING : SessionStatus::SESSION_RUNNING),

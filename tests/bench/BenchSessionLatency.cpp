@@ -144,6 +144,22 @@ double ms_between(std::uint64_t from_ns, std::uint64_t to_ns) {
   return static_cast<double>(static_cast<std::int64_t>(to_ns - from_ns)) / 1e6;
 }
 
+/// Shared memory only (ROS_DISCOVERY_SERVER, if set, still applies: see ParticipantOptions).
+transport::ParticipantOptions participant_options(std::uint32_t domain, const char* name) {
+  transport::ParticipantOptions p;
+  p.domain = domain;
+  p.transport = transport::Transport::SharedMemory;
+  p.name = name;
+  return p;
+}
+
+/// The 1-minute load average: the machine is shared, and its load moves the figures.
+double load_average() {
+  double load = std::nan("");
+  std::ifstream("/proc/loadavg") >> load;
+  return load;
+}
+
 double num(const json& j, const char* key) { return j.contains(key) ? j[key].get<double>() : std::nan(""); }
 
 // ---------------------------------------------------------------------------------------------
@@ -155,11 +171,12 @@ struct SubscriberOptions {
   int poll_sleep_ms{0};   // 0: block on the frame reader; else sleep this long between polls
   double timeout{120.0};  // s, the whole life of the process
   std::string ready_file;
+  std::string stall_file;  // if set: take nothing until this file exists (a recorder that stops reading)
 };
 
 int run_subscriber(const SubscriberOptions& o) {
   const auto deadline = Clock::now() + std::chrono::milliseconds(static_cast<long>(o.timeout * 1000));
-  transport::Participant participant({o.domain, transport::Transport::SharedMemory, "velos-session-bench-sub"});
+  transport::Participant participant(participant_options(o.domain, "velos-session-bench-sub"));
   client::SessionView view(participant, client::ViewOptions{o.reliable});
   std::vector<double> latency;
   latency.reserve(4096);
@@ -178,10 +195,15 @@ int run_subscriber(const SubscriberOptions& o) {
     return app::kExitFailure;
   }
   { std::ofstream(o.ready_file) << "ready\n"; }
+  if (!o.stall_file.empty())
+    transport::wait_until([&] { return fs::exists(o.stall_file); },
+                          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()));
 
   std::optional<Clock::time_point> finished_at;
   bool timed_out = true;
+  int servers_max = 0;  // more than one: another session shares the domain, and the figures are void
   while (Clock::now() < deadline) {
+    servers_max = std::max({servers_max, view.servers(), view.frame_publishers()});
     if (o.poll_sleep_ms > 0) {
       std::this_thread::sleep_for(std::chrono::milliseconds(o.poll_sleep_ms));
       view.poll();
@@ -201,7 +223,8 @@ int run_subscriber(const SubscriberOptions& o) {
   const json out{{"whole", view.frames().completed()},    {"missed", view.frames().missed()},
                  {"malformed", view.frames().malformed()}, {"first_tick", first_tick},
                  {"last_tick", last_tick},                 {"finished", view.finished()},
-                 {"timed_out", timed_out},                 {"latency_ms", percentiles(std::move(latency))}};
+                 {"timed_out", timed_out},                 {"servers_max", servers_max},
+                 {"latency_ms", percentiles(std::move(latency))}};
   std::printf("%s\n", out.dump().c_str());
   return timed_out ? app::kExitFailure : app::kExitOk;
 }
@@ -216,10 +239,11 @@ struct PublisherOptions {
   double rate{30.0};     // Hz; dt = 1 / rate
   double seconds{20.0};  // of frames
   unsigned threads{1};
-  int expect{1};         // subscribers to wait for (recorders if `reliable`)
-  bool reliable{false};
+  int expect_frames{1};     // best-effort frame subscribers to wait for
+  int expect_recorders{0};  // reliable ones
   double ack_timeout{10.0};  // s
   std::vector<std::string> ready_files;
+  std::string done_file;  // written when the last tick is out
 };
 
 int run_publisher(const PublisherOptions& o) {
@@ -229,7 +253,7 @@ int run_publisher(const PublisherOptions& o) {
   crowd::Simulation& sim = *scene.sim;
   const double setup_s = std::chrono::duration<double>(Clock::now() - setup0).count();
 
-  transport::Participant participant({o.domain, transport::Transport::SharedMemory, "velos-session-bench-pub"});
+  transport::Participant participant(participant_options(o.domain, "velos-session-bench-pub"));
   server::SessionPublisher pub(participant);
   SessionInfo info;
   info.scene("session-bench");
@@ -245,12 +269,13 @@ int run_publisher(const PublisherOptions& o) {
       [&] {
         for (const auto& f : o.ready_files)
           if (!fs::exists(f)) return false;
-        const int frames = o.reliable ? pub.recorders() : pub.frame_subscribers();
-        return frames >= o.expect && pub.session_subscribers() >= o.expect;
+        return pub.frame_subscribers() >= o.expect_frames && pub.recorders() >= o.expect_recorders &&
+               pub.session_subscribers() >= o.expect_frames + o.expect_recorders;
       },
       60s);
   if (!ready) {
-    std::fprintf(stderr, "velos-session-bench --publisher: %d subscriber(s) not ready within 60 s\n", o.expect);
+    std::fprintf(stderr, "velos-session-bench --publisher: %d subscriber(s) not ready within 60 s\n",
+                 o.expect_frames + o.expect_recorders);
     return app::kExitFailure;
   }
   const double match_ms = std::chrono::duration<double, std::milli>(Clock::now() - match0).count();
@@ -263,6 +288,7 @@ int run_publisher(const PublisherOptions& o) {
   publish_ms.reserve(ticks);
   total_ms.reserve(ticks);
   std::uint64_t late = 0;
+  int readers_max = 0;  // more than expected: another session's clients share the domain
   const std::uint64_t first_tick = sim.tick() + 1;
   const auto period = std::chrono::duration<double>(dt);
   const auto t0 = Clock::now();
@@ -281,17 +307,19 @@ int run_publisher(const PublisherOptions& o) {
       last_info = Clock::now();
     }
     const std::uint64_t c = server::monotonic_ns();
+    readers_max = std::max({readers_max, pub.session_subscribers(), pub.frame_subscribers(), pub.recorders()});
     step_ms.push_back(ms_between(a, b));
     publish_ms.push_back(ms_between(b, c));
     total_ms.push_back(ms_between(a, c));
   }
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (!o.done_file.empty()) std::ofstream(o.done_file) << "done\n";
 
   // A recorder must have every tick before it hears that the session is over: wait for its
   // acknowledgments (SessionPublisher::flush covers only the session and the events).
   bool acked = true;
   double ack_ms = 0.0;
-  if (o.reliable) {
+  if (o.expect_recorders > 0) {
     const auto ack0 = Clock::now();
     auto* writer = participant.publisher()->lookup_datawriter(transport::kAgentsReliableTopic);
     const auto timeout = eprosima::fastrtps::Duration_t(o.ack_timeout);
@@ -301,7 +329,9 @@ int run_publisher(const PublisherOptions& o) {
   info.tick(sim.tick());
   info.status(SessionStatus::SESSION_FINISHED);
   pub.publish_session(info);
+  const auto flush0 = Clock::now();
   const bool flushed = pub.flush(5s);
+  const double flush_ms = std::chrono::duration<double, std::milli>(Clock::now() - flush0).count();
   // Stay until the subscribers have left (bounded): what they hold may still refer to this side.
   const bool left = transport::wait_until([&] { return pub.session_subscribers() == 0; }, 15s);
 
@@ -321,7 +351,9 @@ int run_publisher(const PublisherOptions& o) {
                  {"acked", acked},
                  {"ack_wait_ms", ack_ms},
                  {"flushed", flushed},
+                 {"flush_ms", flush_ms},
                  {"subscribers_left", left},
+                 {"readers_max", readers_max},
                  {"step_ms", percentiles(std::move(step_ms))},
                  {"publish_ms", percentiles(std::move(publish_ms))},
                  {"step_publish_ms", percentiles(std::move(total_ms))}};
@@ -347,14 +379,28 @@ struct Options {
   std::vector<std::string> only;  // run names; empty: all
 };
 
+enum class Kind {
+  Normal,    // best effort, blocks on the frame reader
+  Slow,      // best effort, sleeps slow_poll_ms between polls
+  Recorder,  // reliable, blocks on the frame reader
+  Stalled,   // reliable, takes nothing until the publisher's last tick is out
+};
+const char* kind_name(Kind k) {
+  switch (k) {
+    case Kind::Normal: return "normal";
+    case Kind::Slow: return "slow";
+    case Kind::Recorder: return "recorder";
+    case Kind::Stalled: return "stalled recorder";
+  }
+  return "?";
+}
+
 struct RunSpec {
   std::string name;
   std::size_t agents;
-  double rate;
-  double seconds;
-  bool reliable;
-  int normal;  // subscribers that keep up (recorders if reliable)
-  int slow;    // subscribers sleeping slow_poll_ms between polls
+  double rate;     // Hz
+  double seconds;  // of frames
+  std::vector<Kind> subscribers;
 };
 
 json last_json_line(const test::ProcessResult& r) {
@@ -369,29 +415,41 @@ std::string tail(const std::string& s) { return s.size() > 600 ? s.substr(s.size
 
 json run(const RunSpec& spec, const Options& o, const fs::path& self, const fs::path& dir) {
   const std::string domain = std::to_string(o.domain);
-  const int subscribers = spec.normal + spec.slow;
+  const int subscribers = static_cast<int>(spec.subscribers.size());
+  int frames = 0, recorders = 0;
+  const std::string done_file = (dir / (spec.name + ".done")).string();
+  fs::remove(done_file);
   // Generous bounds: setup (a 100k crowd takes seconds), matching, the run, the acknowledgments.
-  const double life = 60.0 + spec.seconds + 60.0;
+  const double life = 60.0 + spec.seconds * (std::count(spec.subscribers.begin(), spec.subscribers.end(), Kind::Stalled) > 0 ? 4.0 : 1.0) + 60.0;
   std::vector<std::unique_ptr<test::Process>> subs;
   std::vector<std::string> ready;
   for (int i = 0; i < subscribers; ++i) {
-    const bool slow = i >= spec.normal;
+    const Kind kind = spec.subscribers[i];
     ready.push_back((dir / (spec.name + "-sub" + std::to_string(i) + ".ready")).string());
     fs::remove(ready.back());
     std::vector<std::string> argv{self.string(), "--subscriber", "--domain", domain, "--timeout",
                                   std::to_string(life), "--ready-file", ready.back()};
-    if (spec.reliable) argv.emplace_back("--reliable");
-    if (slow) {
+    if (kind == Kind::Recorder || kind == Kind::Stalled) {
+      argv.emplace_back("--reliable");
+      ++recorders;
+    } else {
+      ++frames;
+    }
+    if (kind == Kind::Slow) {
       argv.emplace_back("--poll-sleep-ms");
       argv.push_back(std::to_string(o.slow_poll_ms));
+    }
+    if (kind == Kind::Stalled) {
+      argv.emplace_back("--stall-file");
+      argv.push_back(done_file);
     }
     subs.push_back(std::make_unique<test::Process>(argv, dir));
   }
   std::vector<std::string> argv{self.string(), "--publisher", "--domain", domain,
                                 "--agents", std::to_string(spec.agents), "--rate", std::to_string(spec.rate),
                                 "--seconds", std::to_string(spec.seconds), "--threads", std::to_string(o.threads),
-                                "--expect", std::to_string(subscribers)};
-  if (spec.reliable) argv.emplace_back("--reliable");
+                                "--expect-frames", std::to_string(frames),
+                                "--expect-recorders", std::to_string(recorders), "--done-file", done_file};
   for (const auto& f : ready) {
     argv.emplace_back("--ready-file");
     argv.push_back(f);
@@ -419,16 +477,26 @@ json run(const RunSpec& spec, const Options& o, const fs::path& self, const fs::
   // publisher that died early.
   for (std::size_t i = 0; i < subs.size(); ++i) {
     auto s = report(subs[i]->wait(p.exit_code == 0 ? 30s : 5s), "a subscriber");
-    s["slow"] = static_cast<int>(i) >= spec.normal;
+    s["kind"] = kind_name(spec.subscribers[i]);
     sj.push_back(std::move(s));
   }
+  // Another session on the same domain (a second run of this program, or CTest's) would mix its
+  // frames, sessions and subscribers with ours.
+  bool shared = result["publisher"].value("readers_max", 0) > subscribers;
+  for (const auto& s : sj) shared = shared || s.value("servers_max", 0) > 1;
+  if (shared) {
+    result["ok"] = false;
+    std::fprintf(stderr, "velos-session-bench: run %s shared domain %u with another session: its figures are void; "
+                 "use another --domain\n", spec.name.c_str(), o.domain);
+  }
+  result["shared_domain"] = shared;
   result["subscribers"] = std::move(sj);
   return result;
 }
 
 void print_run(const json& r, const char* title) {
   const json& p = r["publisher"];
-  std::printf("== %s\n", title);
+  std::printf("== %s%s\n", title, r["shared_domain"].get<bool>() ? " (VOID: another session shared the domain)" : "");
   if (!p.contains("ticks")) {
     std::printf("   the publisher failed\n");
     return;
@@ -443,7 +511,7 @@ void print_run(const json& r, const char* title) {
     std::printf(", %llu ticks written whole reliably (acknowledged: %s, waited %.0f ms)",
                 static_cast<unsigned long long>(p["reliable_ticks"].get<std::uint64_t>()),
                 p["acked"].get<bool>() ? "yes" : "NO", num(p, "ack_wait_ms"));
-  std::printf("\n");
+  std::printf("; session flush %.0f ms\n", num(p, "flush_ms"));
   auto stat = [](const json& j) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "p50 %.2f ms, p99 %.2f ms, max %.2f ms", num(j, "p50"), num(j, "p99"), num(j, "max"));
@@ -459,7 +527,7 @@ void print_run(const json& r, const char* title) {
     const auto whole = s["whole"].get<std::uint64_t>();
     std::printf("   %s subscriber: %llu of %llu ticks whole, %llu missed (incomplete), %llu never seen; "
                 "e2e %s\n",
-                s["slow"].get<bool>() ? "slow" : "normal", static_cast<unsigned long long>(whole),
+                s["kind"].get<std::string>().c_str(), static_cast<unsigned long long>(whole),
                 static_cast<unsigned long long>(ticks),
                 static_cast<unsigned long long>(s["missed"].get<std::uint64_t>()),
                 static_cast<unsigned long long>(ticks > whole + s["missed"].get<std::uint64_t>()
@@ -473,17 +541,18 @@ int run_all(const Options& o) {
   const fs::path self = fs::read_symlink("/proc/self/exe");
   const fs::path dir = test::fresh_dir("session-bench");
   auto wanted = [&](const std::string& name) {
-    return o.only.empty() || std::find(o.only.begin(), o.only.end(), name) != o.only.end();
+    if (o.only.empty()) return name != "stalled";
+    return std::find(o.only.begin(), o.only.end(), name) != o.only.end();
   };
-  std::printf("velos-session-bench: domain %u, shared memory, %u simulation thread(s)%s\n", o.domain, o.threads,
-              o.quick ? ", --quick" : "");
+  json all{{"domain", o.domain}, {"quick", o.quick}, {"load_average_start", load_average()}};
+  std::printf("velos-session-bench: domain %u, shared memory, %u simulation thread(s)%s; load average %.2f\n",
+              o.domain, o.threads, o.quick ? ", --quick" : "", num(all, "load_average_start"));
   std::fflush(stdout);
-  json all{{"domain", o.domain}, {"quick", o.quick}};
   bool ok = true;
   auto target = [](bool met) { return met ? "met" : "NOT met"; };
 
   if (wanted("latency")) {
-    const json r = run({"latency", o.agents, o.rate, o.seconds, false, 1, 0}, o, self, dir);
+    const json r = run({"latency", o.agents, o.rate, o.seconds, {Kind::Normal}}, o, self, dir);
     print_run(r, "1. latency: one subscriber");
     if (r["subscribers"][0].contains("latency_ms")) {
       const double p99 = num(r["subscribers"][0]["latency_ms"], "p99");
@@ -494,7 +563,7 @@ int run_all(const Options& o) {
     std::fflush(stdout);
   }
   if (wanted("slow")) {
-    const json r = run({"slow", o.agents, o.rate, o.seconds, false, 1, 1}, o, self, dir);
+    const json r = run({"slow", o.agents, o.rate, o.seconds, {Kind::Normal, Kind::Slow}}, o, self, dir);
     char title[96];
     std::snprintf(title, sizeof title, "2. slow subscriber: one normal and one polling every %d ms", o.slow_poll_ms);
     print_run(r, title);
@@ -509,7 +578,8 @@ int run_all(const Options& o) {
     std::fflush(stdout);
   }
   if (wanted("recorder")) {
-    const json r = run({"recorder", o.recorder_agents, o.recorder_rate, o.recorder_seconds, true, 1, 0}, o, self, dir);
+    const json r =
+        run({"recorder", o.recorder_agents, o.recorder_rate, o.recorder_seconds, {Kind::Recorder}}, o, self, dir);
     print_run(r, "3. recorder: one reliable subscriber");
     if (r["publisher"].contains("ticks") && r["subscribers"][0].contains("whole")) {
       const auto ticks = r["publisher"]["ticks"].get<std::uint64_t>();
@@ -519,7 +589,16 @@ int run_all(const Options& o) {
     }
     ok = ok && r["ok"].get<bool>();
     all["recorder"] = r;
+    std::fflush(stdout);
   }
+  if (wanted("stalled")) {
+    const json r = run({"stalled", o.agents, o.rate, std::min(o.seconds, 5.0), {Kind::Normal, Kind::Stalled}}, o,
+                       self, dir);
+    print_run(r, "4. stalled recorder: one normal subscriber and a recorder that takes nothing");
+    ok = ok && r["ok"].get<bool>();
+    all["stalled"] = r;
+  }
+  all["load_average_end"] = load_average();
   all["ok"] = ok;
   std::printf("%s\n", all.dump().c_str());
   if (ok) fs::remove_all(dir);
@@ -548,14 +627,18 @@ int main(int argc, char** argv) {
   app.add_option("--slow-poll-ms", o.slow_poll_ms, "The slow subscriber's sleep between polls, ms")
       ->check(CLI::Range(1, 5000));
   app.add_option("--threads", o.threads, "Simulation threads of the publisher")->check(CLI::Range(1, 64));
-  app.add_option("--only", o.only, "Only these runs")->check(CLI::IsMember({"latency", "slow", "recorder"}));
+  app.add_option("--only", o.only,
+                 "Only these runs (default: latency slow recorder; \"stalled\", a reliable recorder that stops "
+                 "reading, runs only when named)")
+      ->check(CLI::IsMember({"latency", "slow", "recorder", "stalled"}));
 
   // Hidden: the processes of a run.
   bool subscriber = false, publisher = false;
   SubscriberOptions so;
   PublisherOptions po;
   std::vector<std::string> ready_files;
-  int poll_sleep_ms = 0, expect = 1;
+  int poll_sleep_ms = 0, expect_frames = 1, expect_recorders = 0;
+  std::string stall_file, done_file;
   double timeout = 120.0;
   bool reliable = false;
   app.add_flag("--subscriber", subscriber)->group("");
@@ -563,7 +646,10 @@ int main(int argc, char** argv) {
   app.add_option("--ready-file", ready_files)->group("");
   app.add_option("--poll-sleep-ms", poll_sleep_ms)->group("");
   app.add_option("--timeout", timeout)->group("");
-  app.add_option("--expect", expect)->group("");
+  app.add_option("--expect-frames", expect_frames)->group("");
+  app.add_option("--expect-recorders", expect_recorders)->group("");
+  app.add_option("--stall-file", stall_file)->group("");
+  app.add_option("--done-file", done_file)->group("");
   app.add_flag("--reliable", reliable)->group("");
 
   return app::cli_main(app, argc, argv, [&] {
@@ -574,6 +660,7 @@ int main(int argc, char** argv) {
       so.timeout = timeout;
       if (ready_files.size() != 1) throw std::invalid_argument("--subscriber takes one --ready-file");
       so.ready_file = ready_files.front();
+      so.stall_file = stall_file;
       return run_subscriber(so);
     }
     if (publisher) {
@@ -582,8 +669,9 @@ int main(int argc, char** argv) {
       po.rate = o.rate;
       po.seconds = o.seconds;
       po.threads = o.threads;
-      po.expect = expect;
-      po.reliable = reliable;
+      po.expect_frames = expect_frames;
+      po.expect_recorders = expect_recorders;
+      po.done_file = done_file;
       po.ready_files = ready_files;
       return run_publisher(po);
     }
