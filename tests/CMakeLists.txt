@@ -49,6 +49,7 @@ velos_test(test_sessions integration TIMEOUT 240
   LIBS velos_client SQLite::SQLite3 nlohmann_json::nlohmann_json)
 add_dependencies(test_sessions velos-server velos-client)
 velos_test(test_discovery integration TIMEOUT 120 SOURCES integration/TestDiscoveryServer.cpp LIBS velos_dds)
+add_dependencies(test_discovery velos-server velos-client)
 
 velos_test(test_verification verification TIMEOUT 300
   SOURCES verification/ship/TestAnalyticMotion.cpp verification/ship/TestMiiRate.cpp

@@ -24,6 +24,7 @@ struct Options {
   std::string name{"observer"};
   std::string role{"observer"};
   std::string transport{"shm"};
+  std::string discovery_server;
   std::string script;
   std::string frames_out;
   bool follow{false};
@@ -70,6 +71,7 @@ int run(const Options& o) {
   po.domain = o.domain;
   po.name = o.name;
   transport::parse_transport(o.transport, po.transport);
+  po.discovery_server = o.discovery_server;
   transport::Participant participant(po);
   client::ViewOptions vo;
   vo.reliable_frames = o.reliable;
@@ -169,6 +171,13 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"observer", "designer", "crew", "passenger"}));
   app.add_option("--transport", o.transport, "shm (shared memory) or udp-localhost")
       ->check(CLI::IsMember({"shm", "udp-localhost"}));
+  app.add_option("--discovery-server", o.discovery_server,
+                 "Discover through a Fast DDS Discovery Server at HOST:PORT (docs/discovery-server.md)")
+      ->check([](const std::string& v) {
+        transport::DiscoveryServerAddress a;
+        std::string why;
+        return transport::parse_discovery_server(v, a, &why) ? std::string() : why;
+      });
   app.add_option("--script", o.script, "A script to run (YAML timeline; docs/client-scripts.md)")->check(CLI::ExistingFile);
   app.add_flag("--follow", o.follow, "Print the live state, one line per second");
   app.add_option("--frames", o.frames_out, "Write every whole frame received to this CSV file");

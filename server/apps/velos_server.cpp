@@ -61,6 +61,7 @@ transport::ParticipantOptions participant_options(const Options& o) {
   po.domain = o.domain;
   po.name = "velos-server";
   transport::parse_transport(o.transport, po.transport);
+  po.discovery_server = o.discovery_server;
   return po;
 }
 
@@ -121,6 +122,14 @@ int main(int argc, char** argv) {
   app.add_option("--domain", o.domain, "DDS domain id (0..232); one per session on a host")->check(CLI::Range(0, 232));
   app.add_option("--transport", o.transport, "shm (shared memory, default) or udp-localhost")
       ->check(CLI::IsMember({"shm", "udp-localhost"}));
+  app.add_option("--discovery-server", o.discovery_server,
+                 "Discover through a Fast DDS Discovery Server at HOST:PORT (sessions across hosts, UDPv4; "
+                 "docs/discovery-server.md)")
+      ->check([](const std::string& v) {
+        transport::DiscoveryServerAddress a;
+        std::string why;
+        return transport::parse_discovery_server(v, a, &why) ? std::string() : why;
+      });
   app.add_option("--rate", o.rate, "Agent frames published per simulated second (default 10)")->check(CLI::Range(0.001, 1e6));
   auto* fast = app.add_flag("--fast", o.fast, "Step as fast as possible instead of in real time");
   auto* realtime = app.add_flag("--realtime", [&](std::int64_t) { o.fast = false; },

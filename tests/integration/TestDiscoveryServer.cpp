@@ -250,3 +250,27 @@ TEST(DiscoveryServer, ClientsWithoutServerDoNotMatch) {
   // there is no other path.
   EXPECT_FALSE(vt::wait_until([&] { return writer.matched() > 0 || reader.matched() > 0; }, 2s));
 }
+
+// A whole session, velos-server and a velos-client in two processes, with the discovery server
+// as their only way to find each other (UDPv4 on 127.0.0.1, no multicast, no shared memory).
+TEST(DiscoveryServer, SessionRunsThroughTheServer) {
+  const std::string fastdds = find_on_path("fastdds");
+  ASSERT_FALSE(fastdds.empty()) << "fastdds not found on PATH: install fastdds-tools (tools/install-deps.sh)";
+  constexpr std::uint16_t kPort = 11907;
+  ASSERT_FALSE(udp_port_bound(kPort)) << "UDP port " << kPort << " is already in use";
+  const auto dir = velos::test::fresh_dir("discovery-session");
+  DiscoveryServer discovery(fastdds, kPort, dir);
+  ASSERT_TRUE(discovery.wait_listening(10s));
+  const std::string at = "127.0.0.1:" + std::to_string(kPort);
+  const std::string d = std::to_string(velos::test::domain::kDiscoverySession);
+  velos::test::Process client({VELOS_CLIENT, "--domain", d, "--discovery-server", at, "--role", "observer", "--name", "far",
+                               "--timeout", "60"}, dir);
+  velos::test::Process server({VELOS_SERVER, VELOS_SCENE, "--domain", d, "--discovery-server", at, "--speed", "20",
+                               "--wait-subscribers", "1", "--wait-timeout", "30"}, dir);
+  const auto s = server.wait(90s);
+  const auto c = client.wait(90s);
+  EXPECT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_NE(c.out.find("\"status\":\"finished\""), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("\"arrived\":20"), std::string::npos) << c.out;
+}

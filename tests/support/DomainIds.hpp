@@ -15,5 +15,6 @@ inline constexpr std::uint32_t kMultiUserReplay = 108;
 inline constexpr std::uint32_t kLateJoiner = 109;
 inline constexpr std::uint32_t kKilledClient = 110;
 inline constexpr std::uint32_t kBadInputs = 111;
+inline constexpr std::uint32_t kDiscoverySession = 112;
 inline constexpr std::uint32_t kSessionBench = 190;
 }  // namespace velos::test::domain
