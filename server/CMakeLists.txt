@@ -3,7 +3,7 @@
 # velos_session: a session without its transport: the host that applies inputs between ticks,
 # and its recording. What the live server and a replay both run.
 add_library(velos_session STATIC)
-target_sources(velos_session PRIVATE session/SessionHost.cpp recorder/SessionRecording.cpp)
+target_sources(velos_session PRIVATE session/SessionHost.cpp session/RecordedRun.cpp recorder/SessionRecording.cpp)
 target_include_directories(velos_session PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(velos_session PUBLIC velos_common velos_idl PRIVATE SQLite::SQLite3)
 velos_warnings(velos_session)
@@ -25,9 +25,10 @@ target_sources(velos_sim_host PRIVATE
   sim/Batch.cpp
   sim/CaseOutputs.cpp
   sim/RunCommand.cpp
-  sim/RunRecordFiles.cpp)
+  sim/RunRecordFiles.cpp
+  sim/SessionReport.cpp)
 target_include_directories(velos_sim_host PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(velos_sim_host PUBLIC velos_common PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(velos_sim_host PUBLIC velos_common PRIVATE velos_session SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads)
 velos_warnings(velos_sim_host)
 
 add_executable(velos-sim apps/velos_sim.cpp)

@@ -47,7 +47,7 @@ add_dependencies(test_integration velos-sim velos-server velos-client velos-moti
 velos_test(test_sessions integration TIMEOUT 240
   SOURCES integration/TestMultiUserSession.cpp integration/TestSessionClients.cpp
   LIBS velos_client SQLite::SQLite3 nlohmann_json::nlohmann_json)
-add_dependencies(test_sessions velos-server velos-client)
+add_dependencies(test_sessions velos-server velos-client velos-sim)
 velos_test(test_discovery integration TIMEOUT 120 SOURCES integration/TestDiscoveryServer.cpp LIBS velos_dds)
 add_dependencies(test_discovery velos-server velos-client)
 

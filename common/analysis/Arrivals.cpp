@@ -7,8 +7,11 @@
 namespace velos::analysis {
 
 std::vector<Arrival> collect_arrivals(const crowd::Crowd& crowd, const std::vector<std::string>& group_names) {
-  std::vector<Arrival> out(crowd.size());
+  // Avatars (participants of a live session, ids after the crowd's) are not among the evacuees.
+  const auto avatars = static_cast<std::size_t>(std::count(crowd.role.begin(), crowd.role.end(), crowd::AgentRole::Avatar));
+  std::vector<Arrival> out(crowd.size() - avatars);
   for (std::size_t i = 0; i < crowd.size(); ++i) {
+    if (crowd.role[i] == crowd::AgentRole::Avatar) continue;
     Arrival& a = out[crowd.id[i]];  // by id, whatever slot the agent is in
     a.agent = crowd.id[i];
     a.group = group_names.at(a.agent);

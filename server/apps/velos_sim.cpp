@@ -6,6 +6,7 @@
 
 #include "common/app/CliMain.hpp"
 #include "server/report/Report.hpp"
+#include "server/sim/SessionReport.hpp"
 #include "server/sim/Batch.hpp"
 #include "server/sim/RunCommand.hpp"
 
@@ -45,9 +46,11 @@ int main(int argc, char** argv) {
   merge->add_option("shards", merge_in, "Shard folders")->required()->expected(1, -1);
   merge->add_option("--out", merge_out, "Output folder")->required();
 
-  std::string report_dir;
-  CLI::App* report = app.add_subcommand("report", "Write plots (PNG, SVG) and report.html for a batch folder, with the IMO methods.");
-  report->add_option("dir", report_dir, "Batch folder")->required()->check(CLI::ExistingDirectory);
+  std::string report_dir, report_out;
+  CLI::App* report = app.add_subcommand("report", "Write plots (PNG, SVG) and report.html for a batch folder, with the IMO "
+                                                  "methods; or for a live session recorded by velos-server --record.");
+  report->add_option("input", report_dir, "Batch folder, or a session recording (SQLite)")->required()->check(CLI::ExistingPath);
+  report->add_option("--out", report_out, "For a recording: the folder to write (default: RECORDING without .sqlite, + -report)");
 
   return app::cli_main(app, argc, argv, [&]() -> int {
     if (run->parsed()) return server::run_once(ro);
@@ -76,6 +79,11 @@ int main(int argc, char** argv) {
     if (merge->parsed()) {
       std::vector<std::filesystem::path> dirs(merge_in.begin(), merge_in.end());
       return server::merge_batches(dirs, merge_out);
+    }
+    if (std::filesystem::is_regular_file(report_dir)) {
+      std::filesystem::path out = report_out;
+      if (out.empty()) out = std::filesystem::path(report_dir).replace_extension("").string() + "-report";
+      return server::write_recording_report(report_dir, out);
     }
     return server::write_report(report_dir);
   });

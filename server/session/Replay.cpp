@@ -2,31 +2,22 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
 
 #include "common/app/CliMain.hpp"
-#include "common/scene/SceneLoader.hpp"
 #include "server/dds/SessionPublisher.hpp"
 #include "server/dds/WireConvert.hpp"
 #include "server/recorder/SessionRecording.hpp"
-#include "server/session/SessionHost.hpp"
+#include "server/session/RecordedRun.hpp"
 
 namespace velos::server {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::string file_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// The first field in which `got` differs from `want`, or empty.
 std::string difference(const std::vector<AgentState>& want, const std::vector<AgentFrame>& got_chunks) {
@@ -51,18 +42,8 @@ std::string difference(const std::vector<AgentState>& want, const std::vector<Ag
 
 int replay_session(const std::filesystem::path& file, transport::Participant* participant, const ReplayOptions& o) {
   const SessionReader rec(file);
-  const std::filesystem::path scene_file = rec.meta("scene_file");
-  const std::string case_name = rec.meta("case");
-  if (const auto it = rec.meta().find("scene_text"); it != rec.meta().end() && file_text(scene_file) != it->second)
-    std::fprintf(stderr, "velos-server: warning: %s changed since the session was recorded; the replay may differ\n",
-                 scene_file.c_str());
-  HostOptions ho;
-  ho.seed = std::stoull(rec.meta("seed"));
-  ho.wait_start = rec.meta("wait_start") == "1";
-  ho.avatar_speed = std::stod(rec.meta("avatar_speed"));
   const std::uint64_t publish_every = std::stoull(rec.meta("publish_every"));
-  SessionHost host(scene::load_scene(scene_file, case_name), ho);
-
+  const auto host = host_of_recording(rec);
   const std::vector<RecordedInput> inputs = rec.inputs();
   const auto ticks = rec.frame_ticks();
   const std::set<std::pair<std::uint32_t, std::uint64_t>> recorded(ticks.begin(), ticks.end());
@@ -70,7 +51,7 @@ int replay_session(const std::filesystem::path& file, transport::Participant* pa
   std::optional<SessionPublisher> pub;
   if (participant) {
     pub.emplace(*participant);
-    pub->publish_session(host.session_info());
+    pub->publish_session(host->session_info());
     if (o.wait_subscribers > 0 &&
         !transport::wait_until([&] { return pub->frame_subscribers() >= o.wait_subscribers; },
                                std::chrono::milliseconds(static_cast<long>(o.wait_timeout * 1000)))) {
@@ -80,55 +61,48 @@ int replay_session(const std::filesystem::path& file, transport::Participant* pa
   }
 
   std::vector<AgentFrame> chunks;
-  std::size_t next = 0, compared = 0;
+  std::size_t compared = 0;
+  std::string differs;
   const auto wall0 = Clock::now();
-  for (;;) {
-    const std::pair key{host.resets(), host.sim().tick()};
-    const bool publish = key.second % publish_every == 0 || host.finished();
-    if (recorded.count(key) || (pub && publish)) {
-      to_wire(host.sim(), monotonic_ns(), chunks);
-      if (recorded.count(key)) {
-        if (const std::string d = difference(rec.frame(key.first, key.second), chunks); !d.empty()) {
-          std::fprintf(stderr, "velos-server: replay differs from %s at run %u tick %llu: %s\n", file.c_str(), key.first,
-                       static_cast<unsigned long long>(key.second), d.c_str());
-          return app::kExitFailure;
-        }
-        ++compared;
+  RecordedRunHooks hooks;
+  hooks.at_tick = [&](const SessionHost& h) {
+    const std::pair key{h.resets(), h.sim().tick()};
+    const bool is_recorded = recorded.count(key) > 0;
+    if (is_recorded) {
+      to_wire(h.sim(), monotonic_ns(), chunks);
+      differs = difference(rec.frame(key.first, key.second), chunks);
+      if (!differs.empty()) {
+        differs = "at run " + std::to_string(key.first) + " tick " + std::to_string(key.second) + ": " + differs;
+        return false;
       }
-      if (pub) pub->publish_frame(host.sim(), monotonic_ns());
+      ++compared;
     }
-    while (next < inputs.size() && inputs[next].run == key.first && inputs[next].tick == key.second) {
-      const RecordedInput& in = inputs[next++];
-      if (in.input) host.apply(*in.input);
-      else host.time_out(in.participant);
-    }
-    if (pub) {
-      auto events = host.take_events();
-      pub->publish_events(events);
-      if (host.take_info_changed()) pub->publish_session(host.session_info());
-    }
-    if (host.finished()) break;
-    if (!host.wants_step()) {
-      if (next < inputs.size()) {
-        std::fprintf(stderr, "velos-server: %s: the session is paused at run %u tick %llu but its next input is at tick %llu\n",
-                     file.c_str(), key.first, static_cast<unsigned long long>(key.second),
-                     static_cast<unsigned long long>(inputs[next].tick));
-        return app::kExitFailure;
-      }
-      break;  // the live session was stopped here
-    }
-    host.step();
+    if (pub && (is_recorded || key.second % publish_every == 0)) pub->publish_frame(h.sim(), monotonic_ns());
+    return true;
+  };
+  hooks.after_inputs = [&](SessionHost& h) {
+    if (!pub) return;
+    auto events = h.take_events();
+    pub->publish_events(events);
+    if (h.take_info_changed()) pub->publish_session(h.session_info());
+  };
+  hooks.after_step = [&](const SessionHost& h) {
     if (o.speed > 0.0)
       std::this_thread::sleep_until(wall0 + std::chrono::duration_cast<Clock::duration>(
-                                                std::chrono::duration<double>(host.sim().time() / o.speed)));
+                                                std::chrono::duration<double>(h.sim().time() / o.speed)));
+  };
+  const std::string problem = run_recorded_inputs(*host, inputs, hooks);
+  if (!differs.empty()) {
+    std::fprintf(stderr, "velos-server: the replay differs from %s %s\n", file.c_str(), differs.c_str());
+    return app::kExitFailure;
   }
-  if (compared != recorded.size() || next != inputs.size()) {
-    std::fprintf(stderr, "velos-server: the replay ended at tick %llu with %zu of %zu recorded frames and %zu of %zu inputs reached\n",
-                 static_cast<unsigned long long>(host.sim().tick()), compared, recorded.size(), next, inputs.size());
+  if (!problem.empty() || compared != recorded.size()) {
+    std::fprintf(stderr, "velos-server: %s: %s (%zu of %zu recorded frames compared)\n", file.c_str(),
+                 problem.empty() ? "the replay ended early" : problem.c_str(), compared, recorded.size());
     return app::kExitFailure;
   }
   if (pub) {
-    SessionInfo last = host.session_info();
+    SessionInfo last = host->session_info();
     last.status(SessionStatus::SESSION_FINISHED);
     pub->publish_session(last);
     pub->flush(std::chrono::seconds(2));

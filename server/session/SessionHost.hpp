@@ -62,6 +62,10 @@ class SessionHost {
   [[nodiscard]] const crowd::Simulation& sim() const { return run_->sim; }
   [[nodiscard]] const scene::Scene& scene() const { return scene_; }
   [[nodiscard]] std::uint64_t seed() const { return seed_; }
+  /// The population of each agent of the crowd, by id (avatars are not in it).
+  [[nodiscard]] const std::vector<std::string>& group_names() const { return run_->group_names; }
+  /// s into the ship's motion record this run started at.
+  [[nodiscard]] double motion_offset() const { return run_->motion_offset; }
   [[nodiscard]] const std::vector<ParticipantInfo>& participants() const { return participants_; }
   [[nodiscard]] const ParticipantInfo* participant(std::uint32_t id) const;
   [[nodiscard]] SessionInfo session_info() const;

@@ -7,6 +7,8 @@
 //   2. slow:     the same with a second subscriber that sleeps between polls: the server's
 //                step+publish time per tick beside that of run 1.
 //   3. recorder: 100,000 agents (50 chunks) at 10 Hz to a reliable recorder: ticks whole.
+// With --extras, diagnostics of recorders: run 1 to a reliable recorder (recorder-fast), one that
+// polls slowly (slow-recorder), and one that takes nothing until the end (stalled).
 // Prints human-readable lines and, last, one JSON line with every figure. Run by hand for the
 // figures in docs/session-performance.md; CTest runs --quick only to check that it works.
 #include <algorithm>
@@ -188,16 +190,16 @@ int run_subscriber(const SubscriberOptions& o) {
   };
   // Discovery is not symmetric: the publisher sends nothing until this side has matched its
   // writers too, and says so in the ready file.
-  const bool matched = transport::wait_until([&] { return view.servers() > 0 && view.frame_publishers() > 0; },
-                                             std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()));
+  auto left = [&] { return std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()); };
+  const bool matched =
+      transport::wait_until([&] { return view.servers() > 0 && view.frame_publishers() > 0; }, left());
   if (!matched) {
     std::fprintf(stderr, "velos-session-bench --subscriber: no publisher matched\n");
     return app::kExitFailure;
   }
   { std::ofstream(o.ready_file) << "ready\n"; }
   if (!o.stall_file.empty())
-    transport::wait_until([&] { return fs::exists(o.stall_file); },
-                          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()));
+    transport::wait_until([&] { return fs::exists(o.stall_file); }, left());
 
   std::optional<Clock::time_point> finished_at;
   bool timed_out = true;
@@ -382,14 +384,16 @@ struct Options {
 enum class Kind {
   Normal,    // best effort, blocks on the frame reader
   Slow,      // best effort, sleeps slow_poll_ms between polls
-  Recorder,  // reliable, blocks on the frame reader
-  Stalled,   // reliable, takes nothing until the publisher's last tick is out
+  Recorder,      // reliable, blocks on the frame reader
+  SlowRecorder,  // reliable, sleeps slow_poll_ms between polls
+  Stalled,       // reliable, takes nothing until the publisher's last tick is out
 };
 const char* kind_name(Kind k) {
   switch (k) {
     case Kind::Normal: return "normal";
     case Kind::Slow: return "slow";
     case Kind::Recorder: return "recorder";
+    case Kind::SlowRecorder: return "slow recorder";
     case Kind::Stalled: return "stalled recorder";
   }
   return "?";
@@ -406,9 +410,9 @@ struct RunSpec {
 json last_json_line(const test::ProcessResult& r) {
   const auto end = r.out.find_last_not_of('\n');
   if (end == std::string::npos) return nullptr;
-  const auto start = r.out.rfind('\n', end);
-  const std::string line = r.out.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1) + 1);
-  return json::parse(line, nullptr, false);
+  const auto newline = r.out.rfind('\n', end);
+  const std::size_t start = newline == std::string::npos ? 0 : newline + 1;
+  return json::parse(r.out.substr(start, end + 1 - start), nullptr, false);
 }
 
 std::string tail(const std::string& s) { return s.size() > 600 ? s.substr(s.size() - 600) : s; }
@@ -420,7 +424,11 @@ json run(const RunSpec& spec, const Options& o, const fs::path& self, const fs::
   const std::string done_file = (dir / (spec.name + ".done")).string();
   fs::remove(done_file);
   // Generous bounds: setup (a 100k crowd takes seconds), matching, the run, the acknowledgments.
-  const double life = 60.0 + spec.seconds * (std::count(spec.subscribers.begin(), spec.subscribers.end(), Kind::Stalled) > 0 ? 4.0 : 1.0) + 60.0;
+  // A recorder that falls behind may block every chunk's write for max_blocking_time (20 ms).
+  const bool any_recorder = std::any_of(spec.subscribers.begin(), spec.subscribers.end(),
+                                        [](Kind k) { return k != Kind::Normal && k != Kind::Slow; });
+  const double chunks = std::ceil(static_cast<double>(spec.agents) / static_cast<double>(transport::kAgentsPerChunk));
+  const double life = 60.0 + spec.seconds * (any_recorder ? 1.0 + chunks * 0.02 * spec.rate : 1.0) + 60.0;
   std::vector<std::unique_ptr<test::Process>> subs;
   std::vector<std::string> ready;
   for (int i = 0; i < subscribers; ++i) {
@@ -429,13 +437,13 @@ json run(const RunSpec& spec, const Options& o, const fs::path& self, const fs::
     fs::remove(ready.back());
     std::vector<std::string> argv{self.string(), "--subscriber", "--domain", domain, "--timeout",
                                   std::to_string(life), "--ready-file", ready.back()};
-    if (kind == Kind::Recorder || kind == Kind::Stalled) {
+    if (kind == Kind::Recorder || kind == Kind::SlowRecorder || kind == Kind::Stalled) {
       argv.emplace_back("--reliable");
       ++recorders;
     } else {
       ++frames;
     }
-    if (kind == Kind::Slow) {
+    if (kind == Kind::Slow || kind == Kind::SlowRecorder) {
       argv.emplace_back("--poll-sleep-ms");
       argv.push_back(std::to_string(o.slow_poll_ms));
     }
@@ -514,7 +522,8 @@ void print_run(const json& r, const char* title) {
   std::printf("; session flush %.0f ms\n", num(p, "flush_ms"));
   auto stat = [](const json& j) {
     char buf[96];
-    std::snprintf(buf, sizeof buf, "p50 %.2f ms, p99 %.2f ms, max %.2f ms", num(j, "p50"), num(j, "p99"), num(j, "max"));
+    std::snprintf(buf, sizeof buf, "p50 %.2f ms, p99 %.2f ms, max %.2f ms", num(j, "p50"), num(j, "p99"),
+                  num(j, "max"));
     return std::string(buf);
   };
   std::printf("   server step+publish per tick: %s (step %s; publish %s)\n", stat(p["step_publish_ms"]).c_str(),
@@ -541,7 +550,7 @@ int run_all(const Options& o) {
   const fs::path self = fs::read_symlink("/proc/self/exe");
   const fs::path dir = test::fresh_dir("session-bench");
   auto wanted = [&](const std::string& name) {
-    if (o.only.empty()) return name != "stalled";
+    if (o.only.empty()) return name == "latency" || name == "slow" || name == "recorder";
     return std::find(o.only.begin(), o.only.end(), name) != o.only.end();
   };
   json all{{"domain", o.domain}, {"quick", o.quick}, {"load_average_start", load_average()}};
@@ -591,10 +600,31 @@ int run_all(const Options& o) {
     all["recorder"] = r;
     std::fflush(stdout);
   }
+  // Diagnostics, only when asked for: recorders that do not keep up, or at a higher rate.
+  const double extra_seconds = std::min(o.seconds, 8.0);
+  if (wanted("recorder-fast")) {
+    const json r = run({"recorder-fast", o.agents, o.rate, extra_seconds, {Kind::Recorder}}, o, self, dir);
+    print_run(r, "4. recorder-fast: run 1's crowd and rate to one reliable subscriber");
+    ok = ok && r["ok"].get<bool>();
+    all["recorder-fast"] = r;
+    std::fflush(stdout);
+  }
+  if (wanted("slow-recorder")) {
+    const json r =
+        run({"slow-recorder", o.agents, o.recorder_rate, extra_seconds, {Kind::SlowRecorder}}, o, self, dir);
+    char title[120];
+    std::snprintf(title, sizeof title,
+                  "5. slow-recorder: run 1's crowd at %.0f Hz to a reliable subscriber polling every %d ms",
+                  o.recorder_rate, o.slow_poll_ms);
+    print_run(r, title);
+    ok = ok && r["ok"].get<bool>();
+    all["slow-recorder"] = r;
+    std::fflush(stdout);
+  }
   if (wanted("stalled")) {
     const json r = run({"stalled", o.agents, o.rate, std::min(o.seconds, 5.0), {Kind::Normal, Kind::Stalled}}, o,
                        self, dir);
-    print_run(r, "4. stalled recorder: one normal subscriber and a recorder that takes nothing");
+    print_run(r, "6. stalled: run 1 with a reliable subscriber that takes nothing until the end");
     ok = ok && r["ok"].get<bool>();
     all["stalled"] = r;
   }
@@ -627,10 +657,12 @@ int main(int argc, char** argv) {
   app.add_option("--slow-poll-ms", o.slow_poll_ms, "The slow subscriber's sleep between polls, ms")
       ->check(CLI::Range(1, 5000));
   app.add_option("--threads", o.threads, "Simulation threads of the publisher")->check(CLI::Range(1, 64));
+  bool extras = false;
   app.add_option("--only", o.only,
-                 "Only these runs (default: latency slow recorder; \"stalled\", a reliable recorder that stops "
-                 "reading, runs only when named)")
-      ->check(CLI::IsMember({"latency", "slow", "recorder", "stalled"}));
+                 "Only these runs; by default latency, slow and recorder (and with --extras the diagnostics "
+                 "recorder-fast, slow-recorder and stalled)")
+      ->check(CLI::IsMember({"latency", "slow", "recorder", "recorder-fast", "slow-recorder", "stalled"}));
+  app.add_flag("--extras", extras, "Also the diagnostic runs of recorders that fall behind");
 
   // Hidden: the processes of a run.
   bool subscriber = false, publisher = false;
@@ -675,6 +707,7 @@ int main(int argc, char** argv) {
       po.ready_files = ready_files;
       return run_publisher(po);
     }
+    if (extras && o.only.empty()) o.only = {"latency", "slow", "recorder", "recorder-fast", "slow-recorder", "stalled"};
     if (o.quick) {
       o.seconds = std::min(o.seconds, 2.0);
       o.recorder_seconds = std::min(o.recorder_seconds, 2.0);

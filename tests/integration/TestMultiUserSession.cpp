@@ -156,6 +156,15 @@ TEST(MultiUserSession, CrewDesignerPassengerAndObserverThenReplay) {
   ASSERT_EQ(replay.exit_code, 0) << replay.err << replay.out;
   EXPECT_NE(replay.out.find("every frame identical"), std::string::npos) << replay.out;
 
+  // velos-sim reports the recorded session like a batch of one run: everyone arrived, as live.
+  const auto report = velos::test::run_process({VELOS_SIM, "report", rec.string(), "--out", (dir / "report").string()}, dir, 60s);
+  ASSERT_EQ(report.exit_code, 0) << report.err << report.out;
+  EXPECT_TRUE(fs::exists(dir / "report" / "report.html"));
+  nlohmann::json summary;
+  std::ifstream(dir / "report" / "summary.json") >> summary;
+  EXPECT_EQ(summary["cases"]["base"]["agents_per_run"], 16) << summary.dump();
+  EXPECT_EQ(summary["cases"]["base"]["runs_all_arrived"], 1) << summary.dump();
+
   // ... and a recording changed by a millimetre is caught, at the tick it was changed.
   const fs::path tampered = dir / "tampered.sqlite";
   fs::copy_file(rec, tampered);

@@ -1,0 +1,29 @@
+#pragma once
+/// The recorded inputs of a session applied again, each at its recorded tick, to a host built from
+/// the recording's scene and seed: what a replay and a report of a recording both run.
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "server/recorder/SessionRecording.hpp"
+#include "server/session/SessionHost.hpp"
+
+namespace velos::server {
+
+/// The host of the recorded session at tick 0, before any input.
+std::unique_ptr<SessionHost> host_of_recording(const SessionReader& recording);
+
+struct RecordedRunHooks {
+  /// At every tick, before that tick's inputs (where a recorded frame was taken). False stops.
+  std::function<bool(const SessionHost&)> at_tick;
+  /// After that tick's inputs were applied.
+  std::function<void(SessionHost&)> after_inputs;
+  /// After each step.
+  std::function<void(const SessionHost&)> after_step;
+};
+
+/// Steps `host` through the recorded inputs until the session ends as it ended live. Returns an
+/// empty string, or why the recording cannot be followed (or that a hook stopped it).
+std::string run_recorded_inputs(SessionHost& host, const std::vector<RecordedInput>& inputs, const RecordedRunHooks& hooks);
+
+}  // namespace velos::server
