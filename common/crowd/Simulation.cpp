@@ -61,7 +61,8 @@ Simulation::Simulation(Crowd crowd, std::vector<Mind> minds, std::shared_ptr<con
       config_(std::move(config)),
       navigation_(navigation),
       pool_(config_.threads),
-      grid_(grid_cell(minds_, config_.effects)) {
+      grid_(grid_cell(minds_, config_.effects)),
+      body_grid_(std::max(0.05, 2.0 * config_.body_radius)) {
   if (!(config_.dt > 0.0)) throw std::invalid_argument("Simulation: dt must be positive");
   if (!motion_) throw std::invalid_argument("Simulation: a motion source is required");
   if (minds_.empty()) throw std::invalid_argument("Simulation: at least one mind is required");
@@ -101,8 +102,6 @@ void Simulation::resize_scratch() {
   next_plan_time_.resize(n, 0.0);
   next_velocity_.resize(n, Vec2::Zero());
   apart_velocity_.resize(n, Vec2::Zero());
-  fastest_ = 0.0;
-  for (double v : crowd_.max_speed) fastest_ = std::max(fastest_, v);
   next_wander_angle_.resize(n, 0.0);
   next_rng_state_.resize(n, 0);
   followers_.resize(n);
@@ -209,11 +208,24 @@ void Simulation::step() {
   apply_ship_motion_effects();
   guide_groups();
   pool_.parallel_for(crowd_.size(), [this](std::size_t b, std::size_t e) { compute_next_velocities(b, e); });
-  if (config_.body_radius > 0.0)
+  if (config_.body_radius > 0.0) {
+    // Who walks (and is pushed), once per tick, in one column the passes read by slot.
+    const std::size_t n = crowd_.size();
+    walks_.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      walks_[i] = on_deck_[i] && crowd_.status[i] == AgentStatus::Moving && crowd_.role[i] != AgentRole::Avatar;
     for (int pass = 0; pass < config_.body_passes; ++pass) {
-      pool_.parallel_for(crowd_.size(), [this](std::size_t b, std::size_t e) { keep_bodies_apart(b, e); });
+      tentative_.resize(n);
+      for (std::size_t i = 0; i < n; ++i) tentative_[i] = crowd_.position[i] + next_velocity_[i] * config_.dt;
+      // A grid of its own, over where they are going, with cells one contact distance wide: a
+      // query looks at about 3 m^2 instead of the behaviours' larger neighbourhood.
+      body_grid_.rebuild(tentative_, on_deck_);
+      pushed_ = 0;
+      pool_.parallel_for(n, [this](std::size_t b, std::size_t e) { keep_bodies_apart(b, e); });
       std::swap(next_velocity_, apart_velocity_);
+      if (pushed_ == 0) break;  // nobody touches anybody: the next pass would change nothing
     }
+  }
   commit_and_detect_arrivals();
   ++tick_;
 }
@@ -441,34 +453,32 @@ void Simulation::keep_bodies_apart(std::size_t begin, std::size_t end) {
   // count; where several press at once, a few passes settle what one leaves.
   const double dt = config_.dt;
   const double contact = 2.0 * config_.body_radius;
-  const double reach = std::min(grid_cell(minds_, config_.effects), contact + 2.0 * fastest_ * dt);
-  const Neighbours around{crowd_.position, crowd_.velocity, crowd_.deck, crowd_.group, grid_};
-  auto walks = [&](std::size_t j) {
-    return crowd_.status[j] == AgentStatus::Moving && crowd_.role[j] != AgentRole::Avatar && crowd_.on_stair[j] == kNoStair;
-  };
+  std::size_t pushed = 0;
   for (std::size_t i = begin; i < end; ++i) {
     apart_velocity_[i] = next_velocity_[i];
-    if (!on_deck_[i] || !walks(i)) continue;
-    const Vec2 pi = crowd_.position[i] + next_velocity_[i] * dt;
-    const AgentView a{i, crowd_.position[i], crowd_.velocity[i], crowd_.max_speed[i], 1.0, crowd_.deck[i], 0, crowd_.goal[i]};
+    if (!walks_[i]) continue;
+    const Vec2 pi = tentative_[i];
+    const std::uint16_t deck = crowd_.deck[i];
     Vec2 shift = Vec2::Zero();
-    around.for_each_near(a, reach, [&](std::uint32_t j, const Vec2& pj_now) {
-      const Vec2 pj = pj_now + next_velocity_[j] * dt;
+    body_grid_.for_each_within(pi, contact, [&](std::uint32_t j, const Vec2& pj) {
+      if (j == i || crowd_.deck[j] != deck) return;
       const Vec2 away = pi - pj;
       const double d = away.norm();
       if (d >= contact) return;
       // Coincident centres: apart along x, the lower slot to -x, so that the two go opposite ways.
       const Vec2 dir = d > 1e-9 ? Vec2(away / d) : Vec2(i < j ? -1.0 : 1.0, 0.0);
-      shift += dir * ((contact - d) * (walks(j) ? 0.5 : 1.0));
+      shift += dir * ((contact - d) * (walks_[j] ? 0.5 : 1.0));
     });
     if (shift.isZero()) continue;
     Vec2 v = next_velocity_[i] + shift / dt;
     if (const double s = v.norm(); s > crowd_.max_speed[i]) v *= crowd_.max_speed[i] / s;
     // Never out of the deck: a push towards a wall stops at it (the push is dropped).
-    const nav::DistanceField* walls = navigation_ ? navigation_->walls(crowd_.deck[i]) : nullptr;
+    const nav::DistanceField* walls = navigation_ ? navigation_->walls(deck) : nullptr;
     if (walls && walls->distance(crowd_.position[i] + v * dt) <= 0.0) continue;
     apart_velocity_[i] = v;
+    ++pushed;
   }
+  pushed_ += pushed;
 }
 
 void Simulation::commit_and_detect_arrivals() {

@@ -1,6 +1,7 @@
 #pragma once
 /// The one step function every host uses (velos-sim, velos-server): a fixed-dt tick over the
 /// crowd, under the ship's motion.
+#include <atomic>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -124,6 +125,7 @@ class Simulation {
   double alarm_time_{-1.0};
   ship::ShipState ship_;
   NeighbourGrid grid_;
+  NeighbourGrid body_grid_;  // over tentative positions, cells of one contact distance
   std::vector<Event> events_;
   // Per-tick scratch, one slot per agent.
   std::vector<std::uint8_t> on_deck_;
@@ -132,7 +134,9 @@ class Simulation {
   std::vector<double> next_plan_time_;
   std::vector<Vec2> next_velocity_;
   std::vector<Vec2> apart_velocity_;  // next_velocity_ after keep_bodies_apart
-  double fastest_{0.0};               // the largest max_speed, m/s
+  std::vector<Vec2> tentative_;       // where next_velocity_ takes each, for keep_bodies_apart
+  std::vector<std::uint8_t> walks_;   // moving on deck, not an avatar: pushed by keep_bodies_apart
+  std::atomic<std::size_t> pushed_{0};
   std::vector<double> next_wander_angle_;
   std::vector<std::uint64_t> next_rng_state_;
   std::vector<std::vector<std::uint32_t>> followers_;  // by id, of ids

@@ -59,7 +59,7 @@ std::shared_ptr<ship::MotionSource> beam_seas() {
 struct CrowdOnDeck {
   std::unique_ptr<OpenDeck> deck;
   std::unique_ptr<Simulation> sim;
-  explicit CrowdOnDeck(std::size_t n) {
+  explicit CrowdOnDeck(std::size_t n, double body_radius = 0.0) {
     const double width = std::sqrt(2.0 * static_cast<double>(n) / 4.0);
     const double length = 4.0 * width;
     deck = std::make_unique<OpenDeck>(length, width);
@@ -78,22 +78,23 @@ struct CrowdOnDeck {
     cfg.dt = 0.05;
     cfg.effects.tipping = true;
     cfg.deck_height[5] = 12.0;
+    cfg.body_radius = body_radius;
     sim = std::make_unique<Simulation>(std::move(crowd), std::vector<Mind>{evacuation_mind()}, beam_seas(), cfg,
                                        deck.get());
     for (int k = 0; k < 5; ++k) sim->step();  // plan the routes and get moving
   }
 };
 
-void BM_CrowdStep(benchmark::State& state) {
+void crowd_steps(benchmark::State& state, double body_radius) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  auto scene = std::make_unique<CrowdOnDeck>(n);
+  auto scene = std::make_unique<CrowdOnDeck>(n, body_radius);
   int steps = 0;
   for (auto _ : state) {
     // A fresh crowd every 200 steps (10 s): nobody reaches the far end, so every step has all n
     // agents walking.
     if (++steps % 200 == 0) {
       state.PauseTiming();
-      scene = std::make_unique<CrowdOnDeck>(n);
+      scene = std::make_unique<CrowdOnDeck>(n, body_radius);
       state.ResumeTiming();
     }
     scene->sim->step();
@@ -101,6 +102,11 @@ void BM_CrowdStep(benchmark::State& state) {
   state.counters["agent_steps_per_s"] =
       benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
 }
+void BM_CrowdStep(benchmark::State& state) { crowd_steps(state, 0.0); }
 BENCHMARK(BM_CrowdStep)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+// The same with body exclusion (0.2 m discs, 3 passes), as the scenes run by default.
+void BM_CrowdStepWithBodies(benchmark::State& state) { crowd_steps(state, 0.2); }
+BENCHMARK(BM_CrowdStepWithBodies)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
