@@ -1,7 +1,10 @@
 #pragma once
 /// Puts a tick's agent-frame chunks back together. A best-effort subscriber may lose a chunk: then
-/// that tick is never whole, and it is counted as missed when a chunk of another tick arrives.
+/// that tick is never whole, and it is counted as missed once a newer tick is whole. A reliable
+/// subscriber that fell behind gets its backlog chunk key by chunk key, not tick by tick: several
+/// ticks are assembled at once, and they still come out whole in tick order.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -19,6 +22,9 @@ struct WholeFrame {
 
 class FrameAssembler {
  public:
+  /// Ticks assembled at once; beyond, the oldest is given up (missed).
+  static constexpr std::size_t kMaxPending = 64;
+
   /// Adds a chunk. True if it made its tick whole: frame() is then that tick.
   bool add(const AgentFrame& chunk);
   [[nodiscard]] const std::optional<WholeFrame>& frame() const { return frame_; }
@@ -29,14 +35,15 @@ class FrameAssembler {
   [[nodiscard]] std::uint64_t malformed() const { return malformed_; }
 
  private:
-  void start(const AgentFrame& chunk);
+  struct Pending {
+    WholeFrame frame;
+    std::uint16_t chunks{0};
+    std::vector<std::uint8_t> received;
+    std::uint16_t received_count{0};
+  };
 
   std::optional<WholeFrame> frame_;
-  WholeFrame pending_;
-  bool pending_open_{false};
-  std::uint16_t chunks_{0};
-  std::vector<std::uint8_t> received_;
-  std::uint16_t received_count_{0};
+  std::map<std::uint64_t, Pending> pending_;  // by tick
   std::uint64_t completed_{0}, missed_{0}, malformed_{0};
 };
 

@@ -27,6 +27,11 @@ fdds::DataWriterQos writer_qos(const TopicQos& t) {
   // A full keep-all history blocks write() for at most this long, then the write fails (and is
   // counted): a stalled recorder must not stall the simulation.
   q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(0, 20'000'000);
+  // Readers acknowledge when the writer sends a heartbeat: by default every 3 s (or per segment of
+  // data), longer than a 30 Hz recorder's buffer of 32 ticks lasts. Every 100 ms keeps it drained
+  // (velos-session-bench: 240 of 240 ticks whole instead of about half).
+  if (t.reliability == Reliability::Reliable)
+    q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
   return q;
 }
 

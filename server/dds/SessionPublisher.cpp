@@ -26,16 +26,22 @@ void SessionPublisher::publish_frame(const crowd::Simulation& sim, std::uint64_t
   for (auto& c : chunks_)
     if (!agents_.write(c)) ++stats_.failed_writes;
   // The reliable copy only when a recorder listens: it costs a second serialisation. Its history
-  // is bounded and a full one fails the write after a short block, so a stalled recorder loses
-  // ticks (counted) instead of stalling the simulation.
-  if (reliable_agents_.matched() > 0) {
-    bool whole = true;
+  // is bounded and a full one fails the write after a short block. Then the rest of the tick is
+  // not tried (each try would block again), and the copy is skipped until the recorders have
+  // acknowledged everything: a stalled recorder loses ticks (counted) but never stalls the
+  // simulation for more than one blocked write.
+  if (reliable_agents_.matched() > 0 &&
+      (!recorder_stalled_ || reliable_agents_.wait_for_acknowledgments(std::chrono::milliseconds(0)))) {
+    recorder_stalled_ = false;
     for (auto& c : chunks_)
       if (!reliable_agents_.write(c)) {
         ++stats_.failed_writes;
-        whole = false;
+        recorder_stalled_ = true;
+        break;
       }
-    stats_.reliable_frames += whole;
+    stats_.reliable_frames += !recorder_stalled_;
+  } else if (recorder_stalled_) {
+    ++stats_.reliable_skipped;
   }
   if (!ship_.write(ship_state_)) ++stats_.failed_writes;
   ++stats_.frames;
@@ -46,10 +52,15 @@ void SessionPublisher::publish_events(std::vector<Event>& events) {
     if (!events_.write(e)) ++stats_.failed_writes;
 }
 
+bool SessionPublisher::flush_frames(std::chrono::milliseconds timeout) {
+  return reliable_agents_.matched() == 0 || reliable_agents_.wait_for_acknowledgments(timeout);
+}
+
 bool SessionPublisher::flush(std::chrono::milliseconds timeout) {
   const bool a = session_.wait_for_acknowledgments(timeout);
   const bool b = events_.wait_for_acknowledgments(timeout);
-  return a && b;
+  const bool c = flush_frames(timeout);
+  return a && b && c;
 }
 
 }  // namespace velos::server

@@ -16,6 +16,7 @@ struct PublishStats {
   std::uint64_t frames{0};           ///< ticks published
   std::uint64_t failed_writes{0};    ///< best-effort or reliable writes that failed (dropped)
   std::uint64_t reliable_frames{0};  ///< ticks written whole on the reliable topic
+  std::uint64_t reliable_skipped{0}; ///< ticks not written there while a recorder was behind
 };
 
 class SessionPublisher {
@@ -29,9 +30,11 @@ class SessionPublisher {
   [[nodiscard]] const std::vector<AgentFrame>& last_frame() const { return chunks_; }
   void publish_events(std::vector<Event>& events);
 
-  /// Waits until every matched reader has acknowledged the session state and the events, or
-  /// `timeout` passes.
+  /// Waits until every matched reader has acknowledged the session state, the events and the
+  /// reliable frames, or `timeout` passes.
   bool flush(std::chrono::milliseconds timeout);
+  /// Waits until the recorders have acknowledged every reliable frame (true if none listens).
+  bool flush_frames(std::chrono::milliseconds timeout);
   [[nodiscard]] int frame_subscribers() const { return agents_.matched(); }
   [[nodiscard]] int session_subscribers() const { return session_.matched(); }
   [[nodiscard]] int recorders() const { return reliable_agents_.matched(); }
@@ -46,6 +49,7 @@ class SessionPublisher {
   std::vector<AgentFrame> chunks_;
   ShipState ship_state_;
   PublishStats stats_;
+  bool recorder_stalled_{false};
 };
 
 }  // namespace velos::server

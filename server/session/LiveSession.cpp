@@ -109,6 +109,8 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
     publish_frame(host.sim().tick() % o.publish_every != 0);
   }
   flush_events();
+  // The recorders get the last frames before they hear that the session is over.
+  pub.flush_frames(std::chrono::seconds(2));
   SessionInfo last = host.session_info();
   last.status(SessionStatus::SESSION_FINISHED);
   pub.publish_session(last);

@@ -102,6 +102,7 @@ int replay_session(const std::filesystem::path& file, transport::Participant* pa
     return app::kExitFailure;
   }
   if (pub) {
+    pub->flush_frames(std::chrono::seconds(2));
     SessionInfo last = host->session_info();
     last.status(SessionStatus::SESSION_FINISHED);
     pub->publish_session(last);

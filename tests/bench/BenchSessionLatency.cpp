@@ -622,9 +622,14 @@ int run_all(const Options& o) {
     std::fflush(stdout);
   }
   if (wanted("stalled")) {
-    const json r = run({"stalled", o.agents, o.rate, std::min(o.seconds, 5.0), {Kind::Normal, Kind::Stalled}}, o,
-                       self, dir);
-    print_run(r, "6. stalled: run 1 with a reliable subscriber that takes nothing until the end");
+    // Long enough to fill both the writer's and the reader's history (32 ticks each).
+    const json r = run({"stalled", o.agents, o.recorder_rate, std::min(o.seconds, 10.0), {Kind::Normal, Kind::Stalled}},
+                       o, self, dir);
+    char title[120];
+    std::snprintf(title, sizeof title,
+                  "6. stalled: run 1's crowd at %.0f Hz, one normal subscriber and a recorder that takes nothing",
+                  o.recorder_rate);
+    print_run(r, title);
     ok = ok && r["ok"].get<bool>();
     all["stalled"] = r;
   }

@@ -160,3 +160,24 @@ TEST(SessionClients, BadInputsAreRejectedWithReasons) {
   ASSERT_TRUE(boss.control(ControlKind::CONTROL_STOP));
   EXPECT_EQ(server.wait(20s).exit_code, 0);
 }
+
+// A client that floods the server is held to its rate (60 inputs/s, 120 at once): the excess is
+// rejected with the reason, the rest applied, and the session goes on for everyone.
+TEST(SessionClients, FloodIsHeldToTheRate) {
+  const auto dir = velos::test::fresh_dir("flood");
+  const auto domain = velos::test::domain::kFlood;
+  Process server({VELOS_SERVER, kScene, "--domain", std::to_string(domain), "--client-timeout", "30"}, dir);
+  transport::Participant p(on(domain, "flood"));
+  client::SessionClient pax(p), boss(p);
+  ASSERT_TRUE(pax.join("pax", Role::ROLE_PASSENGER, 20s)) << pax.failure();
+  ASSERT_TRUE(boss.join("boss", Role::ROLE_DESIGNER, 20s)) << boss.failure();
+  // 250 at once: the client's own writer holds 256 unacknowledged inputs.
+  for (int k = 0; k < 250; ++k) ASSERT_TRUE(pax.move(0.5, 0.0)) << k;
+  ASSERT_TRUE(poll_until(pax, [&] { return pax.rejections() >= 100; }, 10s)) << pax.rejections() << " rejections";
+  EXPECT_LE(pax.rejections(), 130u);  // the burst of 120 (and what the time they took refilled) got through
+  EXPECT_NE(pax.last_rejection().find("more than 60 inputs per s"), std::string::npos) << pax.last_rejection();
+  const std::uint64_t tick = boss.view().frame() ? boss.view().frame()->tick : 0;
+  EXPECT_TRUE(poll_until(boss, [&] { return boss.view().frame() && boss.view().frame()->tick > tick + 10; }, 10s));
+  ASSERT_TRUE(boss.control(ControlKind::CONTROL_STOP));
+  EXPECT_EQ(server.wait(20s).exit_code, 0);
+}

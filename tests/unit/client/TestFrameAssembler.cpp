@@ -72,3 +72,15 @@ TEST(FrameAssembler, ContradictoryChunksAreDropped) {
   EXPECT_EQ(a.malformed(), 3u);
   EXPECT_FALSE(a.frame().has_value());
 }
+
+// A reliable reader that fell behind gets its backlog key by key (all of chunk 0's ticks, then
+// chunk 1's): every tick still comes out whole, in order, none missed.
+TEST(FrameAssembler, BacklogKeyByKeyGivesEveryTickInOrder) {
+  client::FrameAssembler a;
+  std::vector<std::uint64_t> whole;
+  for (std::uint16_t k = 0; k < 3; ++k)
+    for (std::uint64_t tick = 1; tick <= 5; ++tick)
+      if (a.add(chunk(tick, k, 3, 4, 10))) whole.push_back(a.frame()->tick);
+  EXPECT_EQ(whole, (std::vector<std::uint64_t>{1, 2, 3, 4, 5}));
+  EXPECT_EQ(a.missed(), 0u);
+}
