@@ -4,6 +4,7 @@
 
 #include <ctime>
 
+#include "idl/transport/Names.hpp"
 #include "idl/transport/Topics.hpp"
 
 namespace velos::client {
@@ -23,19 +24,9 @@ std::string make_key() {
 
 }  // namespace
 
-const char* role_name(Role r) {
-  switch (r) {
-    case Role::ROLE_OBSERVER: return "observer";
-    case Role::ROLE_DESIGNER: return "designer";
-    case Role::ROLE_CREW: return "crew";
-    case Role::ROLE_PASSENGER: return "passenger";
-  }
-  return "unknown";
-}
-
 bool parse_role(const std::string& name, Role& out) {
   for (Role r : {Role::ROLE_OBSERVER, Role::ROLE_DESIGNER, Role::ROLE_CREW, Role::ROLE_PASSENGER})
-    if (name == role_name(r)) {
+    if (name == transport::role_name(r)) {
       out = r;
       return true;
     }
@@ -114,27 +105,19 @@ void SessionClient::leave() {
 
 bool SessionClient::send(AvatarInput a) { return avatar_writer_.write(a); }
 
-bool SessionClient::move(double vx, double vy) {
+bool SessionClient::avatar_input(AvatarMode mode, double x, double y) {
   AvatarInput a;
   a.participant(id_);
   a.seq(++seq_);
   a.avatar(static_cast<uint32_t>(avatar_));
-  a.mode(AvatarMode::AVATAR_VELOCITY);
-  a.x(vx);
-  a.y(vy);
-  return avatar_writer_.write(a);
-}
-
-bool SessionClient::go_to(double x, double y) {
-  AvatarInput a;
-  a.participant(id_);
-  a.seq(++seq_);
-  a.avatar(static_cast<uint32_t>(avatar_));
-  a.mode(AvatarMode::AVATAR_TARGET);
+  a.mode(mode);
   a.x(x);
   a.y(y);
   return avatar_writer_.write(a);
 }
+
+bool SessionClient::move(double vx, double vy) { return avatar_input(AvatarMode::AVATAR_VELOCITY, vx, vy); }
+bool SessionClient::go_to(double x, double y) { return avatar_input(AvatarMode::AVATAR_TARGET, x, y); }
 
 bool SessionClient::crew(CrewActionKind kind, const std::string& name, double x0, double y0, double x1, double y1,
                          std::int32_t deck) {

@@ -14,8 +14,7 @@
 
 namespace velos::client {
 
-[[nodiscard]] const char* role_name(Role r);
-/// "observer", "designer", "crew" or "passenger"; false if none.
+/// "observer", "designer", "crew" or "passenger" (transport::role_name); false if none.
 bool parse_role(const std::string& name, Role& out);
 
 class SessionClient {
@@ -57,6 +56,7 @@ class SessionClient {
  private:
   void heartbeat();
   void watch(const Event& e);
+  bool avatar_input(AvatarMode mode, double x, double y);
 
   SessionView view_;
   transport::Writer<JoinPubSubType> join_;

@@ -6,22 +6,15 @@
 #include <stdexcept>
 
 #include "common/ship/ShiftedMotion.hpp"
+#include "idl/transport/Names.hpp"
 
 namespace velos::server {
 
 namespace {
 
-constexpr std::size_t kMaxText = 128;
+using transport::role_name;
 
-const char* role_name(Role r) {
-  switch (r) {
-    case Role::ROLE_OBSERVER: return "observer";
-    case Role::ROLE_DESIGNER: return "designer";
-    case Role::ROLE_CREW: return "crew";
-    case Role::ROLE_PASSENGER: return "passenger";
-  }
-  return "unknown";
-}
+constexpr std::size_t kMaxText = 128;
 
 bool valid_role(Role r) {
   const auto v = static_cast<int>(r);

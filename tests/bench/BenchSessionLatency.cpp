@@ -28,15 +28,11 @@
 
 #include "client/session/SessionView.hpp"
 #include "common/app/CliMain.hpp"
-#include "common/crowd/Simulation.hpp"
-#include "common/math/Random.hpp"
-#include "common/nav/DistanceField.hpp"
-#include "common/ship/RaoTable.hpp"
-#include "common/ship/SynthesizedMotion.hpp"
 #include "idl/transport/Participant.hpp"
 #include "idl/transport/Topics.hpp"
 #include "server/dds/SessionPublisher.hpp"
 #include "server/dds/WireConvert.hpp"
+#include "tests/bench/BenchCrowd.hpp"
 #include "tests/support/DomainIds.hpp"
 #include "tests/support/Process.hpp"
 
@@ -48,78 +44,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// ---------------------------------------------------------------------------------------------
-// The crowd: the one of BenchCrowdStep (an open deck, 1 person per 2 m^2, 4 times as long as it is
-// wide, everyone walking its length with the standard evacuation mind, tipping in beam seas), so
-// that the step costs what a real step costs.
-
-class OpenDeck final : public crowd::Navigation {
- public:
-  OpenDeck(double length, double width)
-      : walls_(std::vector<std::vector<Vec2>>{{{0, 0}, {length, 0}, {length, width}, {0, width}}}, 0.25) {}
-  std::optional<std::vector<Vec2>> plan(std::uint16_t, const Vec2& from, const Vec2& to) const override {
-    return std::vector<Vec2>{from, to};
-  }
-  const nav::DistanceField* walls(std::uint16_t) const override { return &walls_; }
-
- private:
-  nav::DistanceField walls_;
-};
-
-crowd::Mind evacuation_mind() {
-  using crowd::BehaviourKind;
-  crowd::Mind m;
-  crowd::WeightedBehaviour path{BehaviourKind::PathFollowing, 1.0, {}};
-  path.params.distance = 2.0;
-  path.params.radius = 1.0;
-  crowd::WeightedBehaviour sep{BehaviourKind::Separation, 0.6, {}};
-  sep.params.radius = 0.8;
-  crowd::WeightedBehaviour contain{BehaviourKind::Containment, 1.0, {}};
-  contain.params.radius = 0.5;
-  crowd::WeightedBehaviour avoid{BehaviourKind::ObstacleAvoidance, 0.5, {}};
-  avoid.params.distance = 1.5;
-  avoid.params.radius = 0.6;
-  m.behaviours = {path, sep, contain, avoid};
-  return m;
-}
-
-std::shared_ptr<ship::MotionSource> beam_seas() {
-  const ship::RaoTable rao = ship::read_rao_csv(VELOS_SOURCE_DIR "/scenes/rao/generic-roro.csv");
-  const ship::SpectrumParams sea{ship::SpectrumKind::Jonswap, 4.0, 11.0, 3.3};
-  double w0 = 0, w1 = 0;
-  ship::default_frequency_range(sea, w0, w1);
-  return std::make_shared<ship::SynthesizedMotion>(ship::discretize(sea, 400, w0, w1, 1), rao, 90.0);
-}
-
-struct CrowdOnDeck {
-  std::unique_ptr<OpenDeck> deck;
-  std::unique_ptr<crowd::Simulation> sim;
-  CrowdOnDeck(std::size_t n, double dt, unsigned threads) {
-    const double width = std::sqrt(2.0 * static_cast<double>(n) / 4.0);
-    const double length = 4.0 * width;
-    deck = std::make_unique<OpenDeck>(length, width);
-    SplitMix64 rng(7);
-    crowd::Crowd c;
-    for (std::size_t i = 0; i < n; ++i) {
-      crowd::AgentSpec a;
-      // The first half of the deck, walking to the far end: nobody arrives within minutes.
-      a.position = Vec2(rng.uniform(1, length / 2), rng.uniform(1, width - 1));
-      a.goal = Vec2(length - 1.0, a.position.y());
-      a.deck = 5;
-      a.max_speed = rng.uniform(0.6, 1.6);
-      a.seed = rng.next();
-      c.add(a);
-    }
-    crowd::SimulationConfig cfg;
-    cfg.dt = dt;
-    cfg.threads = threads;
-    cfg.effects.tipping = true;
-    cfg.deck_height[5] = 12.0;
-    sim = std::make_unique<crowd::Simulation>(std::move(c), std::vector<crowd::Mind>{evacuation_mind()}, beam_seas(),
-                                              cfg, deck.get());
-    for (int k = 0; k < 5; ++k) sim->step();  // plan the routes and get moving
-  }
-};
+using bench::CrowdOnDeck;
 
 // ---------------------------------------------------------------------------------------------
 // Figures.
