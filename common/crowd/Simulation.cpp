@@ -168,6 +168,23 @@ void Simulation::set_motion(std::shared_ptr<const ship::MotionSource> motion) {
   motion_ = std::move(motion);
 }
 
+double Simulation::density_factor(std::size_t i) const {
+  const SpeedDensity& sd = config_.speed_density;
+  if (!sd.enabled) return 1.0;
+  // The others on its deck within the radius: ahead of it when it walks (those behind do not
+  // hold it back), all round when it stands.
+  const Vec2 p = crowd_.position[i];
+  const double speed = crowd_.velocity[i].norm();
+  const Vec2 ahead = speed > 0.05 ? Vec2(crowd_.velocity[i] / speed) : Vec2(Vec2::Zero());
+  const double r = std::min(sd.radius, grid_cell(minds_, config_.effects));
+  int n = 0;
+  grid_.for_each_within(p, r, [&](std::uint32_t j, const Vec2& pj) {
+    if (j != i && crowd_.deck[j] == crowd_.deck[i] && (pj - p).dot(ahead) >= 0.0) ++n;
+  });
+  const double area = std::numbers::pi * r * r * (ahead.isZero() ? 1.0 : 0.5);
+  return sd.factor(static_cast<double>(n) / area);
+}
+
 Vec2 Simulation::avatar_velocity(std::size_t i) const {
   const AvatarCommand& c = avatar_command_[crowd_.id[i]];
   const double vmax = crowd_.max_speed[i];
@@ -382,7 +399,7 @@ void Simulation::compute_next_velocities(std::size_t begin, std::size_t end) {
     }
     const Mind& mind = minds_[crowd_.mind[i]];
     const AgentView a{i, crowd_.position[i], crowd_.velocity[i],
-                      crowd_.max_speed[i] * speed_factor_[i] * guide_factor_[i], mind.relaxation_time,
+                      crowd_.max_speed[i] * speed_factor_[i] * guide_factor_[i] * density_factor(i), mind.relaxation_time,
                       crowd_.deck[i], crowd_.group[i], crowd_.goal[i]};
     if (navigation_ && crowd_.needs_plan[i]) {  // no route (yet): stand and wait
       next_velocity_[i] = integrate_velocity(a.velocity, steer_towards_velocity(a, Vec2::Zero()),

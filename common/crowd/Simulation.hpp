@@ -13,6 +13,7 @@
 #include "common/crowd/MotionEffects.hpp"
 #include "common/crowd/Navigation.hpp"
 #include "common/crowd/NeighbourGrid.hpp"
+#include "common/crowd/SpeedDensity.hpp"
 #include "common/crowd/WorkerPool.hpp"
 #include "common/ship/MotionSource.hpp"
 #include "common/ship/PointBatch.hpp"
@@ -32,6 +33,8 @@ struct SimulationConfig {
   /// another's body is moved out of it, docs/model.md); 0 leaves only the soft Separation.
   double body_radius{0.0};
   int body_passes{3};             ///< passes of the non-overlap correction per tick
+  /// Slower in a crowd (off by default in the core; scenes turn it on, docs/model.md).
+  SpeedDensity speed_density;
   /// Every so many ticks the agents' slots are reordered by position (neighbour-grid cell order),
   /// so that neighbours on deck are neighbours in memory; 0 never. Only for crowds of at least
   /// `reorder_min_agents`: smaller ones fit in the cache anyway.
@@ -113,6 +116,7 @@ class Simulation {
   void start_stair(std::size_t slot);
   void walk_stair(std::size_t slot, double dt);
   [[nodiscard]] Vec2 avatar_velocity(std::size_t slot) const;
+  [[nodiscard]] double density_factor(std::size_t slot) const;
   void resize_scratch();
 
   Crowd crowd_;

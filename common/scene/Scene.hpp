@@ -98,6 +98,7 @@ struct Scene {
   std::uint64_t seed{1};
   double sample_interval{0.5};  ///< s between trajectory samples and density samples
   double body_radius{0.2};      ///< m: people are discs that do not overlap; 0: only soft separation
+  bool speed_density{true};     ///< slower in a crowd (the IMO corridor speed-density table)
   GeometrySpec geometry;
   nav::Topology topology;
   std::map<std::string, NamedPoint> points;

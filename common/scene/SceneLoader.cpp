@@ -43,7 +43,8 @@ void apply_override(YAML::Node root, const std::string& text, YamlReader& reader
     throw InputError("--set " + text, 0, 0, "the value is not valid YAML: " + e.msg, "a YAML value");
   }
   // Shorthand for the keys of `simulation`: --set dt=0.025.
-  if (key == "dt" || key == "duration" || key == "seed" || key == "sample_interval" || key == "body_radius")
+  if (key == "dt" || key == "duration" || key == "seed" || key == "sample_interval" || key == "body_radius" ||
+      key == "speed_density")
     key = "simulation." + key;
   std::vector<std::string> parts;
   for (std::size_t a = 0; a <= key.size();) {
@@ -79,13 +80,14 @@ void apply_override(YAML::Node root, const std::string& text, YamlReader& reader
 }
 
 void read_simulation(const YamlReader& r, const YAML::Node& n, Scene& s) {
-  r.expect_map(n, {"dt", "duration", "seed", "sample_interval", "body_radius"}, "simulation");
+  r.expect_map(n, {"dt", "duration", "seed", "sample_interval", "body_radius", "speed_density"}, "simulation");
   if (auto v = n["dt"]) s.dt = r.number_in(v, "simulation.dt", 1e-4, 1.0);
   if (auto v = n["duration"]) s.duration = r.number_in(v, "simulation.duration", 0.0, 1e6);
   if (auto v = n["seed"])
     s.seed = static_cast<std::uint64_t>(r.integer_in(v, "simulation.seed", 0, std::numeric_limits<long long>::max()));
   if (auto v = n["sample_interval"]) s.sample_interval = r.number_in(v, "simulation.sample_interval", 1e-3, 1e3);
   if (auto v = n["body_radius"]) s.body_radius = r.number_in(v, "simulation.body_radius", 0.0, 0.5);
+  if (auto v = n["speed_density"]) s.speed_density = r.boolean(v, "simulation.speed_density");
 }
 
 void read_geometry(const YamlReader& r, const YAML::Node& n, Scene& s) {

@@ -139,10 +139,9 @@ TEST(ImoVerification, Test7DemographicSpeedsAreWalked) {
 // Test 4: 100 persons in an 8 m x 5 m room leave by a 1 m exit into a corridor: the flow over the
 // whole period must not exceed 1.33 p/s. Measured: the time from the first to the last passing the
 // exit, and (persons - 1) over it.
-// KNOWN TO FAIL, so disabled: the crowd model has no speed-density relation. With body exclusion
-// (0.2 m discs) 3.9 p/s pass the exit, without it 10.9 p/s (docs/imo.md). Run it with
-// --gtest_also_run_disabled_tests --gtest_filter='*Test4*'.
-TEST(ImoVerification, DISABLED_Test4ExitFlowAtMostOnePointThreeThreePerSecond) {
+// With the scenes' defaults, body exclusion (0.2 m discs) and the IMO speed-density relation:
+// 1.18 p/s. Without the speed-density relation 3.9 p/s passed, without bodies 10.9 (docs/imo.md).
+TEST(ImoVerification, Test4ExitFlowAtMostOnePointThreeThreePerSecond) {
   // The room x 0..8, y 0..5; the exit at x = 8, y 2..3 (walls of 0.2 m either side); a corridor
   // beyond it, x 8..20, y 0..5 (wide, so that it does not hold the flow back).
   const auto nav = deck("t4", {{0, 0, 8, 5}, {8, 2, 8.2, 3}, {8.2, 0, 20, 5}}, {});
@@ -157,6 +156,7 @@ TEST(ImoVerification, DISABLED_Test4ExitFlowAtMostOnePointThreeThreePerSecond) {
   }
   SimulationConfig cfg;
   cfg.body_radius = 0.2;  // the scenes' default
+  cfg.speed_density.enabled = true;
   Simulation sim(std::move(c), {walking()}, std::make_shared<ship::StillWater>(), cfg, nav.get());
   std::vector<double> passed(100, -1.0);
   while (!sim.all_arrived() && sim.time() < 400) {
