@@ -476,6 +476,8 @@ void Simulation::keep_bodies_apart(std::size_t begin, std::size_t end) {
     if (!walks_[i]) continue;
     const Vec2 pi = tentative_[i];
     const std::uint16_t deck = crowd_.deck[i];
+    const Vec2 vi = crowd_.velocity[i];
+    const Vec2 right = Vec2(vi.y(), -vi.x()).normalized();  // zero if it stands
     Vec2 shift = Vec2::Zero();
     body_grid_.for_each_within(pi, contact, [&](std::uint32_t j, const Vec2& pj) {
       if (j == i || crowd_.deck[j] != deck) return;
@@ -483,7 +485,10 @@ void Simulation::keep_bodies_apart(std::size_t begin, std::size_t end) {
       const double d = away.norm();
       if (d >= contact) return;
       // Coincident centres: apart along x, the lower slot to -x, so that the two go opposite ways.
-      const Vec2 dir = d > 1e-9 ? Vec2(away / d) : Vec2(i < j ? -1.0 : 1.0, 0.0);
+      Vec2 dir = d > 1e-9 ? Vec2(away / d) : Vec2(i < j ? -1.0 : 1.0, 0.0);
+      // Two walking into each other each also step aside to their right, by half the push:
+      // pushed straight back, they would stand nose to nose for good (IMO test 8, counterflow).
+      if (walks_[j] && vi.dot(crowd_.velocity[j]) < 0.0 && dir.dot(vi) < 0.0) dir += 0.5 * right;
       shift += dir * ((contact - d) * (walks_[j] ? 0.5 : 1.0));
     });
     if (shift.isZero()) continue;

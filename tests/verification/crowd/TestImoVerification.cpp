@@ -1,5 +1,5 @@
-// IMO MSC.1/Circ.1533 Annex 3 Appendix 2 verification tests 1, 5, 6 and 7 (and 4, which the model
-// does not pass yet), on real meshes through assimp, Recast and Detour.
+// IMO MSC.1/Circ.1533 Annex 3 Appendix 2 verification tests 1, 4, 5, 6, 7, 8 and 9 (2 and 3 are in
+// TestImoStairs.cpp), on real meshes through assimp, Recast and Detour.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -173,4 +173,101 @@ TEST(ImoVerification, Test4ExitFlowAtMostOnePointThreeThreePerSecond) {
   const double flow = 99.0 / (last - first);
   RecordProperty("flow_p_per_s", std::to_string(flow));
   EXPECT_LE(flow, 1.33) << "flow " << flow << " p/s";
+}
+
+namespace {
+
+/// The scenes' defaults: bodies of 0.2 m that do not overlap, slower in a crowd.
+SimulationConfig with_bodies() {
+  SimulationConfig cfg;
+  cfg.body_radius = 0.2;
+  cfg.speed_density.enabled = true;
+  return cfg;
+}
+
+/// Steps until everyone has arrived or `t_max`; the time the last of `ids` arrived (or t_max).
+double time_for(Simulation& sim, std::uint32_t first, std::uint32_t count, double t_max) {
+  while (!sim.all_arrived() && sim.time() < t_max) {
+    sim.step();
+    bool done = true;
+    for (std::uint32_t id = first; id < first + count && done; ++id)
+      done = sim.crowd().status[sim.slot_of(id)] == AgentStatus::Arrived;
+    if (done) break;
+  }
+  double last = 0.0;
+  for (std::uint32_t id = first; id < first + count; ++id) {
+    const double t = sim.crowd().arrival_time[sim.slot_of(id)];
+    last = std::max(last, t < 0.0 ? t_max : t);
+  }
+  return last;
+}
+
+}  // namespace
+
+// Test 8: counterflow. Two 10 m x 10 m rooms joined by a 10 m x 2 m corridor; 100 persons walk
+// from room 1 to room 2 while 0, 10, 50 and 100 walk the other way: the time for the 100 to reach
+// room 2 grows with the counterflow (and every one of them gets there: no jam for good).
+TEST(ImoVerification, Test8CounterflowTakesLonger) {
+  const auto nav = deck("t8", {{0, 0, 10, 10}, {10, 4, 20, 6}, {20, 0, 30, 10}});
+  auto run = [&](int against) {
+    SplitMix64 rng(8);
+    Crowd c;
+    auto place = [&](double x0, double gx0) {
+      // On a 10 x 10 grid of the room, 0.9 m apart; the goal a point of the other room.
+      const int k = static_cast<int>(c.size()) % 100;
+      AgentSpec a;
+      a.position = Vec2(x0 + 0.6 + 0.9 * (k % 10), 0.6 + 0.9 * (k / 10));
+      a.goal = Vec2(gx0 + 1.0 + 8.0 * rng.uniform(), 1.0 + 8.0 * rng.uniform());
+      a.max_speed = rng.uniform(1.0, 1.3);
+      a.seed = rng.next();
+      c.add(a);
+    };
+    for (int i = 0; i < 100; ++i) place(0.0, 20.0);
+    for (int i = 0; i < against; ++i) place(20.0, 0.0);
+    Simulation sim(std::move(c), {walking()}, std::make_shared<ship::StillWater>(), with_bodies(), nav.get());
+    return time_for(sim, 0, 100, 1500.0);
+  };
+  const double t0 = run(0), t10 = run(10), t50 = run(50), t100 = run(100);
+  RecordProperty("times_s", std::to_string(t0) + " " + std::to_string(t10) + " " + std::to_string(t50) + " " + std::to_string(t100));
+  EXPECT_LT(t100, 1500.0) << "the flows jammed for good";
+  EXPECT_GT(t10, t0);
+  EXPECT_GT(t50, t10);
+  EXPECT_GT(t100, t50);
+}
+
+// Test 9: crowd dissipation. 1,000 persons in a 30 m x 20 m room with four 1 m exits, each going
+// to its nearest open exit; with two of them closed it takes about twice as long.
+TEST(ImoVerification, Test9TwoExitsClosedTakesAboutTwiceAsLong) {
+  // Exits through 0.4 m walls at y = 5 and y = 15 on both ends, into lobbies 4 m deep.
+  std::vector<Rect> floors = {{0, 0, 30, 20}};
+  for (double y : {5.0, 15.0}) {
+    floors.push_back({-0.4, y - 0.5, 0.0, y + 0.5});
+    floors.push_back({-4.4, y - 2.0, -0.4, y + 2.0});
+    floors.push_back({30.0, y - 0.5, 30.4, y + 0.5});
+    floors.push_back({30.4, y - 2.0, 34.4, y + 2.0});
+  }
+  const auto nav = deck("t9", floors);
+  const std::vector<Vec2> beyond = {{-3.0, 5.0}, {-3.0, 15.0}, {33.0, 5.0}, {33.0, 15.0}};
+  auto run = [&](std::size_t open_from) {
+    SplitMix64 rng(9);
+    Crowd c;
+    for (int i = 0; i < 1000; ++i) {
+      AgentSpec a;
+      a.position = Vec2(0.7 + 0.72 * (i % 40), 0.7 + 0.74 * (i / 40));
+      std::size_t best = open_from;
+      for (std::size_t e = open_from; e < beyond.size(); ++e)
+        if ((beyond[e] - a.position).norm() < (beyond[best] - a.position).norm()) best = e;
+      a.goal = beyond[best];
+      a.max_speed = rng.uniform(1.0, 1.3);
+      a.seed = rng.next();
+      c.add(a);
+    }
+    Simulation sim(std::move(c), {walking()}, std::make_shared<ship::StillWater>(), with_bodies(), nav.get());
+    return time_for(sim, 0, 1000, 3000.0);
+  };
+  const double four = run(0), two = run(2);  // the two at x = 0 closed
+  RecordProperty("times_s", std::to_string(four) + " " + std::to_string(two));
+  EXPECT_LT(two, 3000.0);
+  EXPECT_GT(two / four, 1.6) << four << " s with four exits, " << two << " s with two";
+  EXPECT_LT(two / four, 2.4) << four << " s with four exits, " << two << " s with two";
 }
