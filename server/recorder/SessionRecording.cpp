@@ -6,6 +6,8 @@
 
 #include <stdexcept>
 
+#include "common/scene/SceneError.hpp"
+
 namespace velos::server {
 
 namespace {
@@ -228,26 +230,29 @@ void SessionWriter::close() {
 }
 
 SessionReader::SessionReader(const std::filesystem::path& file) : file_(file.string()) {
-  if (!std::filesystem::is_regular_file(file)) throw std::runtime_error(file_ + ": no such recording");
+  // What is wrong with the file is the user's input: scene::InputError (exit status 2).
+  if (!std::filesystem::is_regular_file(file))
+    throw scene::InputError(file_, 0, 0, "no such file", "a session recording written by velos-server --record");
   if (sqlite3_open_v2(file_.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
-    throw std::runtime_error(file_ + ": cannot open: " + msg);
+    throw scene::InputError(file_, 0, 0, "cannot be opened as SQLite: " + msg, "a session recording written by velos-server --record");
   }
   sqlite3_stmt* s = nullptr;
   if (sqlite3_prepare_v2(db_, "SELECT key, value FROM meta;", -1, &s, nullptr) != SQLITE_OK) {
     sqlite3_close(db_);
     db_ = nullptr;
-    throw std::runtime_error(file_ + ": not a VELOS session recording (no meta table)");
+    throw scene::InputError(file_, 0, 0, "not a VELOS session recording (no meta table)",
+                            "a session recording written by velos-server --record");
   }
   while (sqlite3_step(s) == SQLITE_ROW) meta_[column_text(s, 0)] = column_text(s, 1);
   sqlite3_finalize(s);
   if (meta_["format"] != kRecordingFormat) {
     sqlite3_close(db_);
     db_ = nullptr;
-    throw std::runtime_error(file_ + ": not a VELOS session recording (format '" + meta_["format"] + "', expected '" +
-                             kRecordingFormat + "')");
+    throw scene::InputError(file_, 0, 0, "not a VELOS session recording (format '" + meta_["format"] + "')",
+                            std::string("format '") + kRecordingFormat + "'");
   }
   sqlite3_prepare_v2(db_, "SELECT agent, deck, x, y, vx, vy, status, flags FROM frames WHERE run = ? AND tick = ? ORDER BY agent;", -1,
                      &frame_, nullptr);

@@ -190,3 +190,16 @@ TEST(MultiUserSession, MalformedScriptIsRefused) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("bad.yaml:2"), std::string::npos) << r.err;
 }
+
+// A file that is not a recording is refused by the replay and the report: status 2 and why.
+TEST(MultiUserSession, NotARecordingIsRefused) {
+  const auto dir = velos::test::fresh_dir("not-a-recording");
+  { std::ofstream(dir / "notes.sqlite") << "minutes of the design review\n"; }
+  const auto replay = velos::test::run_process({VELOS_SERVER, "--replay", (dir / "notes.sqlite").string(), "--fast", "--domain",
+                                                std::to_string(velos::test::domain::kMultiUserReplay)}, dir, 30s);
+  EXPECT_EQ(replay.exit_code, 2);
+  EXPECT_NE(replay.err.find("notes.sqlite: not a VELOS session recording"), std::string::npos) << replay.err;
+  const auto report = velos::test::run_process({VELOS_SIM, "report", (dir / "notes.sqlite").string()}, dir, 30s);
+  EXPECT_EQ(report.exit_code, 2);
+  EXPECT_NE(report.err.find("not a VELOS session recording"), std::string::npos) << report.err;
+}
