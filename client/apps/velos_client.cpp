@@ -25,6 +25,7 @@ struct Options {
   std::string role{"observer"};
   std::string transport{"shm"};
   std::string discovery_server;
+  std::string partition;
   std::string script;
   std::string frames_out;
   bool follow{false};
@@ -72,6 +73,7 @@ int run(const Options& o) {
   po.name = o.name;
   transport::parse_transport(o.transport, po.transport);
   po.discovery_server = o.discovery_server;
+  po.partition = o.partition;
   transport::Participant participant(po);
   client::ViewOptions vo;
   vo.reliable_frames = o.reliable;
@@ -171,6 +173,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"observer", "designer", "crew", "passenger"}));
   app.add_option("--transport", o.transport, "shm (shared memory) or udp-localhost")
       ->check(CLI::IsMember({"shm", "udp-localhost"}));
+  app.add_option("--partition", o.partition,
+                 "A DDS partition for the session: sessions on one domain (or one Discovery Server) are kept apart by it");
   app.add_option("--discovery-server", o.discovery_server,
                  "Discover through a Fast DDS Discovery Server at HOST:PORT (docs/discovery-server.md)")
       ->check([](const std::string& v) {

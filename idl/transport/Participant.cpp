@@ -163,8 +163,14 @@ Participant::Participant(const ParticipantOptions& options) {
   if (!participant_)
     throw std::runtime_error("DDS: cannot create a participant on domain " +
                              std::to_string(options.domain));
-  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  fdds::PublisherQos pub_qos = fdds::PUBLISHER_QOS_DEFAULT;
+  fdds::SubscriberQos sub_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+  if (!options.partition.empty()) {
+    pub_qos.partition().push_back(options.partition.c_str());
+    sub_qos.partition().push_back(options.partition.c_str());
+  }
+  publisher_ = participant_->create_publisher(pub_qos);
+  subscriber_ = participant_->create_subscriber(sub_qos);
   if (!publisher_ || !subscriber_) {
     participant_->delete_contained_entities();
     factory->delete_participant(participant_);

@@ -49,6 +49,9 @@ struct ParticipantOptions {
   std::uint32_t domain{0};  ///< DDS domain id, 0..232; sessions on one host use distinct ids
   Transport transport{Transport::SharedMemory};
   std::string name{"velos"};
+  /// A DDS partition for every endpoint: sessions on one domain (or behind one Discovery Server,
+  /// where domains do not keep them apart) are kept apart by it. Empty: the default partition.
+  std::string partition;
   /// A Discovery Server, "HOST:PORT" (see parse_discovery_server). Empty: the environment
   /// variable ROS_DISCOVERY_SERVER if set (same format), else off (host-only discovery). When
   /// on, the participant is a client of the server with id 0 (the one `fastdds discovery -i 0`

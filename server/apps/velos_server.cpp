@@ -30,6 +30,7 @@ struct Options {
   std::uint32_t domain{0};
   std::string transport{"shm"};
   std::string discovery_server;
+  std::string partition;
   double rate{10.0};
   bool fast{false};
   double speed{1.0};
@@ -62,6 +63,7 @@ transport::ParticipantOptions participant_options(const Options& o) {
   po.name = "velos-server";
   transport::parse_transport(o.transport, po.transport);
   po.discovery_server = o.discovery_server;
+  po.partition = o.partition;
   return po;
 }
 
@@ -122,6 +124,8 @@ int main(int argc, char** argv) {
   app.add_option("--domain", o.domain, "DDS domain id (0..232); one per session on a host")->check(CLI::Range(0, 232));
   app.add_option("--transport", o.transport, "shm (shared memory, default) or udp-localhost")
       ->check(CLI::IsMember({"shm", "udp-localhost"}));
+  app.add_option("--partition", o.partition,
+                 "A DDS partition for the session: sessions on one domain (or one Discovery Server) are kept apart by it");
   app.add_option("--discovery-server", o.discovery_server,
                  "Discover through a Fast DDS Discovery Server at HOST:PORT (sessions across hosts, UDPv4; "
                  "docs/discovery-server.md)")

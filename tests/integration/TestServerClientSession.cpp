@@ -66,3 +66,23 @@ TEST(ServerClientSession, ClientWithoutServerTimesOut) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("no session found"), std::string::npos) << r.err;
 }
+
+// Two sessions on one domain, kept apart by partition: each client sees only its own.
+TEST(ServerClientSession, PartitionsKeepSessionsApart) {
+  const auto dir = velos::test::fresh_dir("partitions");
+  const std::string d = std::to_string(velos::test::domain::kPartitions);
+  Process a({VELOS_SERVER, VELOS_SCENE, "--domain", d, "--partition", "deck5-a", "--speed", "20"}, dir);
+  Process b({VELOS_SERVER, VELOS_SOURCE_DIR "/scenes/ropax-deck5-session", "--domain", d, "--partition", "deck5-b", "--speed",
+             "40"}, dir);
+  Process ca({VELOS_CLIENT, "--domain", d, "--partition", "deck5-a", "--name", "ca", "--timeout", "60"}, dir);
+  Process cb({VELOS_CLIENT, "--domain", d, "--partition", "deck5-b", "--name", "cb", "--timeout", "60"}, dir);
+  const auto ra = ca.wait(90s), rb = cb.wait(90s);
+  EXPECT_EQ(a.wait(30s).exit_code, 0);
+  EXPECT_EQ(b.wait(30s).exit_code, 0);
+  ASSERT_EQ(ra.exit_code, 0) << ra.err;
+  ASSERT_EQ(rb.exit_code, 0) << rb.err;
+  EXPECT_EQ(last_json_line(ra.out)["scene"], "ropax-deck5");
+  EXPECT_EQ(last_json_line(ra.out)["agents"], 20);
+  EXPECT_EQ(last_json_line(rb.out)["scene"], "ropax-deck5-session");
+  EXPECT_EQ(last_json_line(rb.out)["agents"], 16);
+}
