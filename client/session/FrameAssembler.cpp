@@ -2,10 +2,16 @@
 
 #include <algorithm>
 
+#include "idl/transport/Topics.hpp"
+
 namespace velos::client {
 
 bool FrameAssembler::add(const AgentFrame& c) {
-  if (c.chunks() == 0 || c.chunk() >= c.chunks() || std::size_t{c.first()} + c.agents().size() > c.total()) {
+  // Whatever a publisher claims: no more chunks, agents or memory than the wire allows.
+  if (c.chunks() == 0 || c.chunk() >= c.chunks() || c.chunks() > transport::kMaxChunks ||
+      c.agents().size() > transport::kAgentsPerChunk ||
+      std::size_t{c.total()} > std::size_t{c.chunks()} * transport::kAgentsPerChunk ||
+      std::size_t{c.first()} + c.agents().size() > c.total()) {
     ++malformed_;
     return false;
   }

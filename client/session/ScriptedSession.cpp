@@ -7,18 +7,23 @@ namespace velos::client {
 
 using script::ActionKind;
 
-ScriptedSession::ScriptedSession(SessionClient& client) : client_(client) {
-  auto on_event = client_.view().on_event;  // the client's own bookkeeping stays first
-  client_.view().on_event = [this, on_event](const Event& e) {
-    if (on_event) on_event(e);
+ScriptedSession::ScriptedSession(SessionClient& client)
+    : client_(client), previous_on_event_(client.view().on_event), previous_on_frame_(client.view().on_frame) {
+  // The client's own bookkeeping stays first.
+  client_.view().on_event = [this](const Event& e) {
+    if (previous_on_event_) previous_on_event_(e);
     count(e);
   };
-  auto on_frame = client_.view().on_frame;
-  client_.view().on_frame = [this, on_frame](const WholeFrame& f) {
-    if (on_frame) on_frame(f);
+  client_.view().on_frame = [this](const WholeFrame& f) {
+    if (previous_on_frame_) previous_on_frame_(f);
     count(f);
   };
   if (client_.view().frame()) count(*client_.view().frame());
+}
+
+ScriptedSession::~ScriptedSession() {
+  client_.view().on_event = previous_on_event_;
+  client_.view().on_frame = previous_on_frame_;
 }
 
 void ScriptedSession::count(const Event& e) {

@@ -156,14 +156,27 @@ void SessionClient::heartbeat() {
   next_heartbeat_ = now + std::chrono::milliseconds(500);
 }
 
+void SessionClient::refresh_identity() {
+  // A reset respawns the avatars (their ids may change): the session's list is the truth.
+  if (!id_ || !view_.session()) return;
+  for (const auto& p : view_.session()->participants())
+    if (p.client() == key_) {
+      id_ = p.id();
+      avatar_ = p.avatar();
+      return;
+    }
+}
+
 bool SessionClient::poll() {
   const bool any = view_.poll();
+  refresh_identity();
   heartbeat();
   return any;
 }
 
 bool SessionClient::wait_and_poll(std::chrono::milliseconds timeout) {
   const bool any = view_.wait_and_poll(timeout);
+  refresh_identity();
   heartbeat();
   return any;
 }

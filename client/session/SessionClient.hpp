@@ -57,6 +57,7 @@ class SessionClient {
   void heartbeat();
   void watch(const Event& e);
   bool avatar_input(AvatarMode mode, double x, double y);
+  void refresh_identity();
 
   SessionView view_;
   transport::Writer<JoinPubSubType> join_;

@@ -149,6 +149,10 @@ class Reader {
   /// Takes the next valid sample, if any.
   bool take(Data& out) {
     eprosima::fastdds::dds::SampleInfo info;
+    return take(out, info);
+  }
+  /// The same, with what DDS knows of the sample (its writer, for one).
+  bool take(Data& out, eprosima::fastdds::dds::SampleInfo& info) {
     while (reader_->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK)
       if (info.valid_data) return true;
     return false;

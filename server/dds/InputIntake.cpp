@@ -40,24 +40,46 @@ bool InputIntake::admit(std::uint32_t participant, Clock::time_point now) {
   return true;
 }
 
-void InputIntake::poll(Clock::time_point now, std::vector<Input>& inputs, std::vector<Rejection>& rejected) {
+std::string InputIntake::impostor(std::uint32_t participant, const eprosima::fastrtps::rtps::GuidPrefix_t& writer,
+                                  const std::vector<ParticipantInfo>& present) const {
+  for (const auto& p : present) {
+    if (p.id() != participant) continue;
+    const auto it = joined_from_.find(p.client());
+    if (it != joined_from_.end() && it->second == writer) return {};
+    return "participant " + std::to_string(participant) + " joined from another DDS participant: no client may act as another";
+  }
+  return "no participant " + std::to_string(participant) + " in this session (join first)";
+}
+
+void InputIntake::poll(Clock::time_point now, const std::vector<ParticipantInfo>& present, std::vector<Input>& inputs,
+                       std::vector<Rejection>& rejected) {
   inputs.clear();
   rejected.clear();
+  eprosima::fastdds::dds::SampleInfo info;
   Heartbeat hb;
-  while (heartbeat_.take(hb)) heard(hb.participant(), now);
+  while (heartbeat_.take(hb, info))
+    if (impostor(hb.participant(), info.sample_identity.writer_guid().guidPrefix, present).empty()) heard(hb.participant(), now);
 
   Join j;
-  while (join_.take(j)) inputs.emplace_back(j);
+  while (join_.take(j, info)) {
+    // Every writer of one client shares its DDS participant's GUID prefix: what its inputs are
+    // checked against. The first join of a key counts (a second is rejected by the host anyway).
+    if (joined_from_.size() < 4096) joined_from_.try_emplace(j.client(), info.sample_identity.writer_guid().guidPrefix);
+    inputs.emplace_back(j);
+  }
   const std::size_t joins = inputs.size();
   auto take_all = [&](auto& reader, auto sample) {
-    while (reader.take(sample)) {
+    while (reader.take(sample, info)) {
       const std::uint32_t who = sample.participant();
+      if (std::string why = impostor(who, info.sample_identity.writer_guid().guidPrefix, present); !why.empty()) {
+        rejected.push_back({who, "", topic_of(Input(sample)), std::move(why)});
+        continue;
+      }
       heard(who, now);
       if (admit(who, now)) {
         inputs.emplace_back(sample);
       } else {
-        std::string topic = topic_of(Input(sample));
-        rejected.push_back({who, "", std::move(topic),
+        rejected.push_back({who, "", topic_of(Input(sample)),
                             "more than " + std::to_string(static_cast<int>(options_.max_rate)) + " inputs per s"});
       }
     }
@@ -73,6 +95,15 @@ void InputIntake::poll(Clock::time_point now, std::vector<Input>& inputs, std::v
 }
 
 std::vector<std::uint32_t> InputIntake::timed_out(const std::vector<ParticipantInfo>& present, Clock::time_point now) {
+  // Forget who has gone (and joins that were refused): these maps stay as large as the session.
+  auto is_present = [&](std::uint32_t id) {
+    return std::any_of(present.begin(), present.end(), [&](const ParticipantInfo& p) { return p.id() == id; });
+  };
+  std::erase_if(buckets_, [&](const auto& b) { return !is_present(b.first); });
+  std::erase_if(last_heard_, [&](const auto& h) { return !is_present(h.first); });
+  std::erase_if(joined_from_, [&](const auto& j) {
+    return std::none_of(present.begin(), present.end(), [&](const ParticipantInfo& p) { return p.client() == j.first; });
+  });
   std::vector<std::uint32_t> out;
   const auto limit = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.client_timeout));
   for (const auto& p : present) {

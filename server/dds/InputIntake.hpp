@@ -32,8 +32,11 @@ class InputIntake {
 
   /// Takes everything that has arrived. `inputs` gets them in the order to apply them: joins in
   /// the order they came, then by participant id and, per participant, by its sequence number.
-  /// Inputs over a participant's rate go to `rejected` instead.
-  void poll(Clock::time_point now, std::vector<Input>& inputs, std::vector<Rejection>& rejected);
+  /// An input goes to `rejected` instead when it claims a participant that is not in `present`,
+  /// or comes from another DDS participant than the one that joined as it (no client can act as
+  /// another), or is over its participant's rate.
+  void poll(Clock::time_point now, const std::vector<ParticipantInfo>& present, std::vector<Input>& inputs,
+            std::vector<Rejection>& rejected);
   /// Of `present`, the participants not heard from for the timeout (each reported once).
   std::vector<std::uint32_t> timed_out(const std::vector<ParticipantInfo>& present, Clock::time_point now);
   /// Blocks up to `timeout` for an input to arrive (a paused server waits here).
@@ -41,6 +44,9 @@ class InputIntake {
 
  private:
   bool admit(std::uint32_t participant, Clock::time_point now);
+  /// Why an input claiming `participant`, written by `writer`, is not from it; empty if it is.
+  std::string impostor(std::uint32_t participant, const eprosima::fastrtps::rtps::GuidPrefix_t& writer,
+                       const std::vector<ParticipantInfo>& present) const;
   void heard(std::uint32_t participant, Clock::time_point now) { last_heard_[participant] = now; }
 
   IntakeOptions options_;
@@ -56,6 +62,7 @@ class InputIntake {
   };
   std::map<std::uint32_t, Bucket> buckets_;
   std::map<std::uint32_t, Clock::time_point> last_heard_;
+  std::map<std::string, eprosima::fastrtps::rtps::GuidPrefix_t> joined_from_;  // client key -> its DDS participant
 };
 
 }  // namespace velos::server

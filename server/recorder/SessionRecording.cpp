@@ -254,8 +254,18 @@ SessionReader::SessionReader(const std::filesystem::path& file) : file_(file.str
     throw scene::InputError(file_, 0, 0, "not a VELOS session recording (format '" + meta_["format"] + "')",
                             std::string("format '") + kRecordingFormat + "'");
   }
-  sqlite3_prepare_v2(db_, "SELECT agent, deck, x, y, vx, vy, status, flags FROM frames WHERE run = ? AND tick = ? ORDER BY agent;", -1,
-                     &frame_, nullptr);
+  frame_ = prepare("SELECT agent, deck, x, y, vx, vy, status, flags FROM frames WHERE run = ? AND tick = ? ORDER BY agent;");
+}
+
+sqlite3_stmt* SessionReader::prepare(const char* sql) const {
+  sqlite3_stmt* s = nullptr;
+  if (sqlite3_prepare_v2(db_, sql, -1, &s, nullptr) != SQLITE_OK) {
+    const std::string msg = sqlite3_errmsg(db_);
+    sqlite3_finalize(s);
+    throw scene::InputError(file_, 0, 0, "a damaged session recording: " + msg,
+                            "the tables meta, inputs, frames and events of velos-server --record");
+  }
+  return s;
 }
 
 SessionReader::~SessionReader() {
@@ -271,8 +281,7 @@ const std::string& SessionReader::meta(const std::string& key) const {
 
 std::vector<RecordedInput> SessionReader::inputs() const {
   std::vector<RecordedInput> out;
-  sqlite3_stmt* s = nullptr;
-  sqlite3_prepare_v2(db_, "SELECT seq, run, tick, topic, participant, cdr FROM inputs ORDER BY seq;", -1, &s, nullptr);
+  sqlite3_stmt* s = prepare("SELECT seq, run, tick, topic, participant, cdr FROM inputs ORDER BY seq;");
   while (sqlite3_step(s) == SQLITE_ROW) {
     RecordedInput r;
     r.run = static_cast<std::uint32_t>(sqlite3_column_int64(s, 1));
@@ -296,8 +305,7 @@ std::vector<RecordedInput> SessionReader::inputs() const {
 
 std::vector<std::pair<std::uint32_t, std::uint64_t>> SessionReader::frame_ticks() const {
   std::vector<std::pair<std::uint32_t, std::uint64_t>> out;
-  sqlite3_stmt* s = nullptr;
-  sqlite3_prepare_v2(db_, "SELECT DISTINCT run, tick FROM frames ORDER BY run, tick;", -1, &s, nullptr);
+  sqlite3_stmt* s = prepare("SELECT DISTINCT run, tick FROM frames ORDER BY run, tick;");
   while (sqlite3_step(s) == SQLITE_ROW)
     out.emplace_back(static_cast<std::uint32_t>(sqlite3_column_int64(s, 0)), static_cast<std::uint64_t>(sqlite3_column_int64(s, 1)));
   sqlite3_finalize(s);
@@ -326,9 +334,7 @@ std::vector<AgentState> SessionReader::frame(std::uint32_t run, std::uint64_t ti
 
 std::vector<Event> SessionReader::events() const {
   std::vector<Event> out;
-  sqlite3_stmt* s = nullptr;
-  sqlite3_prepare_v2(db_, "SELECT seq, tick, t, kind, agent, participant, client, subject, detail FROM events ORDER BY seq;", -1, &s,
-                     nullptr);
+  sqlite3_stmt* s = prepare("SELECT seq, tick, t, kind, agent, participant, client, subject, detail FROM events ORDER BY seq;");
   while (sqlite3_step(s) == SQLITE_ROW) {
     Event e;
     e.seq(static_cast<std::uint64_t>(sqlite3_column_int64(s, 0)));

@@ -86,6 +86,8 @@ class SessionReader {
   [[nodiscard]] std::vector<Event> events() const;
 
  private:
+  sqlite3_stmt* prepare(const char* sql) const;
+
   sqlite3* db_{nullptr};
   sqlite3_stmt* frame_{nullptr};
   std::map<std::string, std::string> meta_;

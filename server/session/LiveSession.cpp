@@ -1,5 +1,6 @@
 #include "server/session/LiveSession.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -27,17 +28,27 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
     rec.emplace(*o.record, o.meta);
     rec->set_meta("publish_every", std::to_string(o.publish_every));
   }
+  // A recording that fails (a full disk) stops; the session goes on for everyone.
+  auto recording = [&](const auto& write) {
+    if (!rec) return;
+    try {
+      write();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "velos-server: recording stopped: %s\n", e.what());
+      rec.reset();
+    }
+  };
   auto publish_info = [&] { pub.publish_session(host.session_info()); };
   auto flush_events = [&] {
     auto events = host.take_events();
     if (events.empty()) return;
     pub.publish_events(events);
-    if (rec) rec->events(events);
+    recording([&] { rec->events(events); });
   };
   // A frame is recorded with the state at its tick before that tick's inputs (the replay's rule).
   auto publish_frame = [&](bool record) {
     pub.publish_frame(host.sim(), monotonic_ns());
-    if (record && rec) rec->frame(host.resets(), pub.last_frame());
+    if (record) recording([&] { rec->frame(host.resets(), pub.last_frame()); });
   };
 
   publish_info();
@@ -56,6 +67,9 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
 
   std::vector<Input> inputs;
   std::vector<Rejection> rejected;
+  // The (run, tick) the last input was applied at: a frame recorded there would show it, and a
+  // recorded frame must be the state before its tick's inputs.
+  std::pair<std::uint32_t, std::uint64_t> applied_at{~0u, ~0ull};
   bool anchored = false;
   std::uint64_t generation = host.generation();
   Clock::time_point wall0;
@@ -63,15 +77,17 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
   auto last_info = Clock::now(), last_commit = Clock::now();
   while (!host.finished() && !stop) {
     const auto now = Clock::now();
-    intake.poll(now, inputs, rejected);
+    intake.poll(now, host.participants(), inputs, rejected);
     for (const auto& r : rejected) host.reject(r.participant, r.client, r.topic, r.why);
     for (const auto& in : inputs) {
-      if (rec) rec->input(host.resets(), host.sim().tick(), in);
+      recording([&] { rec->input(host.resets(), host.sim().tick(), in); });
       host.apply(in);
+      applied_at = {host.resets(), host.sim().tick()};
     }
     for (std::uint32_t p : intake.timed_out(host.participants(), now)) {
-      if (rec) rec->timeout(host.resets(), host.sim().tick(), p);
+      recording([&] { rec->timeout(host.resets(), host.sim().tick(), p); });
       host.time_out(p);
+      applied_at = {host.resets(), host.sim().tick()};
     }
     if (host.generation() != generation) {  // a reset or a new speed: the clock starts again
       generation = host.generation();
@@ -88,7 +104,7 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
       last_info = now;
     }
     if (rec && now - last_commit > std::chrono::seconds(1)) {
-      rec->commit();
+      recording([&] { rec->commit(); });
       last_commit = now;
     }
     if (!stepped) {  // paused or waiting: idle on the inputs
@@ -100,13 +116,18 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
         sim0 = sim_before;
         anchored = true;
       }
-      std::this_thread::sleep_until(wall0 + std::chrono::duration_cast<Clock::duration>(
-                                                std::chrono::duration<double>((host.sim().time() - sim0) / host.speed())));
+      // In slices, so that a signal is heard however slow the session runs.
+      const auto due = wall0 + std::chrono::duration_cast<Clock::duration>(
+                                   std::chrono::duration<double>((host.sim().time() - sim0) / host.speed()));
+      while (!stop && Clock::now() < due)
+        std::this_thread::sleep_until(std::min(due, Clock::now() + std::chrono::milliseconds(20)));
     }
   }
   if (!host.finished()) {
-    // Stopped by a signal: the last state is recorded like any other.
-    publish_frame(host.sim().tick() % o.publish_every != 0);
+    // Stopped by a signal: the last state is published, and recorded unless this tick's inputs
+    // are already in it.
+    const bool before_inputs = applied_at != std::pair{host.resets(), host.sim().tick()};
+    publish_frame(before_inputs && host.sim().tick() % o.publish_every != 0);
   }
   flush_events();
   // The recorders get the last frames before they hear that the session is over.
@@ -114,7 +135,7 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
   SessionInfo last = host.session_info();
   last.status(SessionStatus::SESSION_FINISHED);
   pub.publish_session(last);
-  if (rec) rec->close();
+  recording([&] { rec->close(); });
   if (!pub.flush(std::chrono::seconds(2)))
     std::fprintf(stderr, "velos-server: not every subscriber acknowledged the end of the session\n");
   const auto& st = pub.stats();

@@ -36,7 +36,9 @@ std::string run_recorded_inputs(SessionHost& host, const std::vector<RecordedInp
     if (hooks.at_tick && !hooks.at_tick(host)) return "stopped at tick " + std::to_string(key.second);
     // Live, these may have come over several turns of the loop while the session was paused: no
     // step was taken between them, so applying them together is the same.
-    while (next < inputs.size() && inputs[next].run == key.first && inputs[next].tick == key.second) {
+    // A reset among them starts the run again at tick 0: the inputs recorded after it in the same
+    // turn carry the new (run, tick), so the key is read again before each.
+    while (next < inputs.size() && inputs[next].run == host.resets() && inputs[next].tick == host.sim().tick()) {
       const RecordedInput& in = inputs[next++];
       if (in.input) host.apply(*in.input);
       else host.time_out(in.participant);

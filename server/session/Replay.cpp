@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "common/app/CliMain.hpp"
+#include "common/scene/SceneError.hpp"
 #include "server/dds/SessionPublisher.hpp"
 #include "server/dds/WireConvert.hpp"
 #include "server/recorder/SessionRecording.hpp"
@@ -47,6 +48,9 @@ int replay_session(const std::filesystem::path& file, transport::Participant* pa
   const std::vector<RecordedInput> inputs = rec.inputs();
   const auto ticks = rec.frame_ticks();
   const std::set<std::pair<std::uint32_t, std::uint64_t>> recorded(ticks.begin(), ticks.end());
+  if (!recorded.count({0u, 0ull}))
+    throw scene::InputError(file.string(), 0, 0, "the recording has no frame at its start (run 0, tick 0)",
+                            "a whole session recording written by velos-server --record");
 
   std::optional<SessionPublisher> pub;
   if (participant) {

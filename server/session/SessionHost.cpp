@@ -70,7 +70,10 @@ std::string describe(const Input& input) {
         }
       },
       input);
-  return o.str();
+  // Names and keys are the client's: bounded here so that a log or a recording stays bounded.
+  std::string text = o.str();
+  if (text.size() > 300) text.resize(300);
+  return text;
 }
 
 SessionHost::SessionHost(scene::Scene scene, HostOptions options)
@@ -90,16 +93,19 @@ SessionHost::SessionHost(scene::Scene scene, HostOptions options)
 }
 
 void SessionHost::rebuild_run(std::uint64_t seed) {
-  // The world's doors go back to the scene's.
+  // The new run is built before the old one goes: a seed whose population cannot be placed
+  // leaves the session as it was (the caller rejects the input). The world's doors go back to the
+  // scene's once it stands.
+  std::unique_ptr<scene::Run> fresh(new scene::Run(scene::make_run(scene_, world_, seed, options_.threads)));
   for (const auto& d : scene_.topology.doors) world_.navigation->set_door_open(d.name, d.open);
-  run_.reset();  // its simulation points into the world's navigation
-  run_.reset(new scene::Run(scene::make_run(scene_, world_, seed, options_.threads)));
+  run_ = std::move(fresh);
   seed_ = seed;
   groups_.clear();
   for (std::uint32_t id = 0; id < run_->group_names.size(); ++id) groups_[run_->group_names[id]].push_back(id);
   // A changed sea state stays changed.
   if (scene_.motion.source == scene::MotionSourceKind::Rao && world_.motion)
     run_->sim.set_motion(std::make_shared<ship::ShiftedMotion>(world_.motion, run_->motion_offset));
+  avatars_spawned_ = 0;
   for (auto& p : participants_)
     if (p.avatar() >= 0) spawn_avatar(p);
   frame_request_ = info_changed_ = true;
@@ -134,6 +140,7 @@ void SessionHost::spawn_avatar(ParticipantInfo& p) {
   spec.max_speed = options_.avatar_speed;
   spec.group = 0;
   p.avatar(static_cast<std::int32_t>(run_->sim.add_avatar(spec)));
+  ++avatars_spawned_;
 }
 
 const ParticipantInfo* SessionHost::participant(std::uint32_t id) const {
@@ -206,6 +213,10 @@ void SessionHost::on_join(const Join& j) {
       return reject_input(j, "client " + j.client() + " has already joined as participant " + std::to_string(p.id()));
   if (participants_.size() >= options_.max_participants)
     return reject_input(j, "the session is full (" + std::to_string(options_.max_participants) + " participants)");
+  // An avatar's slot stays in the crowd after its participant leaves (ids are never reused, which
+  // keeps replays simple): bound how many a run may have had. A reset clears them.
+  if (j.role() != Role::ROLE_OBSERVER && avatars_spawned_ >= kMaxAvatarsPerRun)
+    return reject_input(j, "this run has had " + std::to_string(kMaxAvatarsPerRun) + " avatars; a designer's reset makes room");
   ParticipantInfo p;
   p.id(next_participant_++);
   p.client(j.client());
@@ -263,7 +274,11 @@ void SessionHost::on_avatar(const AvatarInput& a) {
 }
 
 std::uint16_t SessionHost::deck_for(const ParticipantInfo& p, std::int32_t deck) const {
-  if (deck >= 0) return static_cast<std::uint16_t>(deck);
+  if (deck >= 0) {
+    for (const auto& d : scene_.geometry.decks)
+      if (d.id == deck) return d.id;
+    throw std::invalid_argument("no deck " + std::to_string(deck) + " in the scene");
+  }
   if (p.avatar() >= 0) return run_->sim.crowd().deck[run_->sim.slot_of(static_cast<std::uint32_t>(p.avatar()))];
   return scene_.geometry.decks.empty() ? 0 : scene_.geometry.decks.front().id;
 }
@@ -344,8 +359,8 @@ void SessionHost::on_control(const SessionControl& c) {
       steps_pending_ += c.count();
       break;
     case ControlKind::CONTROL_SPEED:
-      if (!(c.a() >= 0.0 && c.a() <= 1000.0))
-        return reject_input(c, "speed must be in [0, 1000] simulated s per s (0: as fast as possible)");
+      if (!(c.a() == 0.0 || (c.a() >= 0.01 && c.a() <= 1000.0)))
+        return reject_input(c, "speed must be 0 (as fast as possible) or in [0.01, 1000] simulated s per s");
       speed_ = c.a();
       emit(EventKind::EVENT_SPEED_CHANGED, p->id()).detail(std::to_string(speed_));
       ++generation_;
@@ -365,6 +380,7 @@ void SessionHost::on_control(const SessionControl& c) {
       emit(EventKind::EVENT_SEA_STATE_CHANGED, p->id()).detail("hs " + std::to_string(hs_) + " m, tp " + std::to_string(tp_) + " s");
       break;
     case ControlKind::CONTROL_HEADING:
+      if (!(std::abs(c.a()) <= 1e6)) return reject_input(c, "a heading must be a finite angle in rad");
       set_sea_state(hs_, tp_, c.a());
       emit(EventKind::EVENT_SEA_STATE_CHANGED, p->id()).detail("heading " + std::to_string(c.a() * 180.0 / std::numbers::pi) + " deg");
       break;
@@ -378,10 +394,16 @@ void SessionHost::set_sea_state(double hs, double tp, double heading_rad) {
   if (scene_.motion.source != scene::MotionSourceKind::Rao)
     throw std::invalid_argument("the sea state can change only in a scene whose ship motion comes from RAOs "
                                 "(ship_motion.source: rao); this one's does not");
-  scene_.motion.spectrum.hs = hs;
-  scene_.motion.spectrum.tp = tp;
-  scene_.motion.heading_deg = heading_rad * 180.0 / std::numbers::pi;
-  scene::build_motion(scene_, world_);
+  heading_rad = std::remainder(heading_rad, 2.0 * std::numbers::pi);  // any finite angle, to (-pi, pi]
+  scene::Scene changed = scene_;
+  changed.motion.spectrum.hs = hs;
+  changed.motion.spectrum.tp = tp;
+  changed.motion.heading_deg = heading_rad * 180.0 / std::numbers::pi;
+  scene::World record;  // only its motion: built before anything changes, so a failure changes nothing
+  scene::build_motion(changed, record);
+  scene_.motion = changed.motion;
+  world_.motion = record.motion;
+  world_.variance_outside_rao = record.variance_outside_rao;
   hs_ = hs;
   tp_ = tp;
   heading_ = heading_rad;

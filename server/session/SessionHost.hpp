@@ -28,6 +28,9 @@ using Input = std::variant<Join, Leave, AvatarInput, CrewAction, SessionControl>
 /// A one-line description of an input, for logs and the recording.
 [[nodiscard]] std::string describe(const Input& input);
 
+/// Avatars one run may have had (their slots stay after they leave; a reset clears them).
+inline constexpr std::uint32_t kMaxAvatarsPerRun = 256;
+
 struct HostOptions {
   std::uint64_t seed{1};
   bool wait_start{false};        ///< start in SESSION_WAITING until a designer sends START
@@ -113,6 +116,7 @@ class SessionHost {
   bool info_changed_{true};
   std::uint64_t generation_{0};
   std::uint32_t resets_{0};
+  std::uint32_t avatars_spawned_{0};  // in this run, present or gone
   double hs_{0.0}, tp_{0.0}, heading_{0.0};
   std::map<std::string, std::vector<std::uint32_t>> groups_;  // population name -> agent ids
 };

@@ -181,3 +181,27 @@ TEST(SessionClients, FloodIsHeldToTheRate) {
   ASSERT_TRUE(boss.control(ControlKind::CONTROL_STOP));
   EXPECT_EQ(server.wait(20s).exit_code, 0);
 }
+
+// No client can act as another: inputs claiming a participant are accepted only from the DDS
+// participant that joined as it.
+TEST(SessionClients, ImpersonationIsRefused) {
+  const auto dir = velos::test::fresh_dir("impersonation");
+  const auto domain = velos::test::domain::kImpersonation;
+  Process server({VELOS_SERVER, kScene, "--domain", std::to_string(domain), "--wait-start", "--client-timeout", "30"}, dir);
+  transport::Participant p(on(domain, "designer")), q(on(domain, "rogue"));
+  client::SessionClient boss(p), rogue(q);
+  ASSERT_TRUE(boss.join("boss", Role::ROLE_DESIGNER, 20s)) << boss.failure();
+  ASSERT_TRUE(rogue.join("rogue", Role::ROLE_PASSENGER, 20s)) << rogue.failure();
+  AvatarInput forged;
+  forged.participant(boss.participant_id());
+  forged.seq(1);
+  forged.avatar(static_cast<std::uint32_t>(boss.avatar()));
+  forged.mode(AvatarMode::AVATAR_VELOCITY);
+  forged.x(1.0);
+  ASSERT_TRUE(rogue.send(forged));
+  ASSERT_TRUE(poll_until(boss, [&] { return boss.rejections() > 0; }, 5s));
+  EXPECT_NE(boss.last_rejection().find("joined from another DDS participant"), std::string::npos) << boss.last_rejection();
+  // The session is still the designer's to run.
+  ASSERT_TRUE(boss.control(ControlKind::CONTROL_STOP));
+  EXPECT_EQ(server.wait(20s).exit_code, 0);
+}

@@ -18,5 +18,6 @@ inline constexpr std::uint32_t kBadInputs = 111;
 inline constexpr std::uint32_t kDiscoverySession = 112;
 inline constexpr std::uint32_t kFlood = 113;
 inline constexpr std::uint32_t kPartitions = 114;
+inline constexpr std::uint32_t kImpersonation = 115;
 inline constexpr std::uint32_t kSessionBench = 190;
 }  // namespace velos::test::domain

@@ -69,7 +69,13 @@ TEST(FrameAssembler, ContradictoryChunksAreDropped) {
   EXPECT_FALSE(a.add(none));
   a.add(chunk(4, 0, 2, 5, 10));
   EXPECT_FALSE(a.add(chunk(4, 1, 3, 5, 10)));  // the tick had two chunks, not three
-  EXPECT_EQ(a.malformed(), 3u);
+  AgentFrame huge = chunk(5, 0, 1, 5, 5);
+  huge.total(0xFFFFFFFFu);  // no allocation of 4 G agents for what a publisher claims
+  EXPECT_FALSE(a.add(huge));
+  AgentFrame many = chunk(5, 0, 1, 5, 5);
+  many.chunks(1000);  // more chunks than a tick can have
+  EXPECT_FALSE(a.add(many));
+  EXPECT_EQ(a.malformed(), 5u);
   EXPECT_FALSE(a.frame().has_value());
 }
 

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "common/scene/SceneLoader.hpp"
+#include "server/session/RecordedRun.hpp"
 #include "server/session/SessionHost.hpp"
 
 // The session host without its transport: inputs applied between ticks, as the server and a
@@ -256,4 +257,42 @@ TEST(SessionHost, SameInputsSameTicksSameState) {
   const auto a = session(), b = session();
   ASSERT_EQ(a.size(), 36u);
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+}
+
+// Values a client may send that would stall or break the loop are refused: a speed that would make
+// each tick sleep for hours, a heading that overflows, a deck that does not exist.
+TEST(SessionHost, ValuesThatWouldStallOrBreakAreRefused) {
+  SessionHost h = host("beam-sea");
+  h.apply(join("d", Role::ROLE_DESIGNER));
+  h.apply(control(1, ControlKind::CONTROL_SPEED, 0, 1e-6));
+  h.apply(control(1, ControlKind::CONTROL_HEADING, 0, 1.7e308));
+  CrewAction far = crew(1, CrewActionKind::CREW_GUIDE_GROUP, "group-A", 0.0, 0.0);
+  far.deck(65541);  // deck 5 + 65536
+  h.apply(far);
+  const auto rejected = of_kind(h.take_events(), EventKind::EVENT_REJECTED);
+  ASSERT_EQ(rejected.size(), 3u);
+  EXPECT_NE(rejected[0].detail().find("speed must be"), std::string::npos);
+  EXPECT_NE(rejected[1].detail().find("finite angle"), std::string::npos);
+  EXPECT_NE(rejected[2].detail().find("no deck 65541"), std::string::npos);
+  h.apply(control(1, ControlKind::CONTROL_HEADING, 0, 2.0 * std::numbers::pi + 0.5));  // wraps to 0.5 rad
+  EXPECT_NEAR(h.session_info().heading(), 0.5, 1e-9);
+  for (int k = 0; k < 20; ++k) h.step();
+  EXPECT_TRUE(h.sim().ship().rotation.allFinite());
+}
+
+// Inputs recorded after a reset in the same turn of the loop carry the new run's (run, tick):
+// following a recording applies them too.
+TEST(SessionHost, RecordedInputsAfterAResetInOneTurnAreApplied) {
+  std::vector<RecordedInput> inputs(3);
+  inputs[0] = {0, 0, "velos/join", 0, Input(join("d", Role::ROLE_DESIGNER))};
+  inputs[1] = {0, 10, "velos/control", 1, Input(control(1, ControlKind::CONTROL_RESET, 5))};
+  inputs[2] = {1, 0, "velos/join", 0, Input(join("late", Role::ROLE_PASSENGER))};
+  SessionHost h = host();
+  RecordedRunHooks hooks;
+  hooks.at_tick = [](const SessionHost& s) { return s.resets() == 0 || s.sim().tick() < 20; };
+  const std::string why = run_recorded_inputs(h, inputs, hooks);
+  EXPECT_NE(why.find("stopped at tick 20"), std::string::npos) << why;
+  EXPECT_EQ(h.resets(), 1u);
+  ASSERT_EQ(h.participants().size(), 2u);
+  EXPECT_EQ(h.participants()[1].name(), "late");
 }
