@@ -56,9 +56,11 @@ inline constexpr TopicQos kEventsQos{Reliability::Reliable, Durability::Transien
 inline constexpr TopicQos kJoinWriterQos{Reliability::Reliable, Durability::TransientLocal, false, 1};
 inline constexpr TopicQos kJoinReaderQos{Reliability::Reliable, Durability::TransientLocal, true, 256};
 /// Leave, AvatarInput, CrewAction, SessionControl: every input, in order per client.
-inline constexpr TopicQos kInputQos{Reliability::Reliable, Durability::Volatile, true, 256};
+/// All clients write to one reader per topic: deep enough for a burst of every participant at once
+/// (the server takes them every turn of its loop, at least every tick).
+inline constexpr TopicQos kInputQos{Reliability::Reliable, Durability::Volatile, true, 1024};
 /// Heartbeat: keyed by client; only the newest of each client matters.
-inline constexpr TopicQos kHeartbeatQos{Reliability::BestEffort, Durability::Volatile, false, 1, 256};
+inline constexpr TopicQos kHeartbeatQos{Reliability::BestEffort, Durability::Volatile, false, 1, 1024};
 
 eprosima::fastdds::dds::DataWriterQos writer_qos(const TopicQos& t);
 eprosima::fastdds::dds::DataReaderQos reader_qos(const TopicQos& t);

@@ -6,7 +6,9 @@
 #include <stdexcept>
 
 #include "common/ship/ShiftedMotion.hpp"
+#include "common/scene/SceneError.hpp"
 #include "idl/transport/Names.hpp"
+#include "idl/transport/Topics.hpp"
 
 namespace velos::server {
 
@@ -90,6 +92,11 @@ SessionHost::SessionHost(scene::Scene scene, HostOptions options)
     heading_ = scene_.motion.heading_deg * std::numbers::pi / 180.0;
   }
   for (std::uint32_t id = 0; id < run_->group_names.size(); ++id) groups_[run_->group_names[id]].push_back(id);
+  const std::size_t most = static_cast<std::size_t>(transport::kMaxChunks) * transport::kAgentsPerChunk - kMaxAvatarsPerRun;
+  if (run_->sim.crowd().size() > most)
+    throw scene::InputError(scene_.file, 0, 0,
+                            "a session of " + std::to_string(run_->sim.crowd().size()) + " agents is more than its frames can carry",
+                            "at most " + std::to_string(most) + " agents in a live session (velos-sim runs any number)");
 }
 
 void SessionHost::rebuild_run(std::uint64_t seed) {

@@ -171,7 +171,7 @@ TEST(SessionClients, FloodIsHeldToTheRate) {
   client::SessionClient pax(p), boss(p);
   ASSERT_TRUE(pax.join("pax", Role::ROLE_PASSENGER, 20s)) << pax.failure();
   ASSERT_TRUE(boss.join("boss", Role::ROLE_DESIGNER, 20s)) << boss.failure();
-  // 250 at once: the client's own writer holds 256 unacknowledged inputs.
+  // 250 at once (the client's own writer holds 1,024 unacknowledged inputs).
   for (int k = 0; k < 250; ++k) ASSERT_TRUE(pax.move(0.5, 0.0)) << k;
   ASSERT_TRUE(poll_until(pax, [&] { return pax.rejections() >= 100; }, 10s)) << pax.rejections() << " rejections";
   EXPECT_LE(pax.rejections(), 130u);  // the burst of 120 (and what the time they took refilled) got through
