@@ -163,6 +163,11 @@ void Simulation::redirect(std::span<const std::uint32_t> ids, std::uint16_t deck
   }
 }
 
+void Simulation::set_navigation(const Navigation* navigation) {
+  navigation_ = navigation;
+  topology_changed();
+}
+
 void Simulation::set_motion(std::shared_ptr<const ship::MotionSource> motion) {
   if (!motion) throw std::invalid_argument("Simulation: a motion source is required");
   motion_ = std::move(motion);

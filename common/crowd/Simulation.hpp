@@ -72,6 +72,9 @@ class Simulation {
   void topology_changed();
   /// Sends agents `ids` (those not arrived) to `goal` on `deck`: they replan at the next tick.
   void redirect(std::span<const std::uint32_t> ids, std::uint16_t deck, const Vec2& goal);
+  /// New geometry (an area blocked or unblocked): it must outlive the simulation, as the first.
+  /// Every agent replans at the next tick.
+  void set_navigation(const Navigation* navigation);
   /// The ship's motion from now on (a new sea state or heading), read from the current time.
   void set_motion(std::shared_ptr<const ship::MotionSource> motion);
 

@@ -37,6 +37,8 @@ nav::NavMesh cached_navmesh(const DeckSpec& d, const nav::TriangleMesh& mesh, co
   return built;
 }
 
+}  // namespace
+
 std::unique_ptr<nav::DeckNavigation> build_navigation(const Scene& s) {
   std::vector<nav::DeckGeometry> decks;
   for (const auto& d : s.geometry.decks) {
@@ -46,8 +48,6 @@ std::unique_ptr<nav::DeckNavigation> build_navigation(const Scene& s) {
   }
   return std::make_unique<nav::DeckNavigation>(std::move(decks), s.topology);
 }
-
-}  // namespace
 
 void build_motion(const Scene& s, World& w) {
   const MotionSpec& m = s.motion;

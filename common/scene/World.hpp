@@ -38,6 +38,10 @@ struct World {
 /// nobody to open it).
 World build_world(const Scene& scene, const World* share = nullptr, bool doors_may_open = false);
 
+/// Builds only the decks' navigation of `scene` (from the navmesh cache when it matches): for a
+/// session whose geometry changes while it runs (an area blocked as if by a closed door).
+std::unique_ptr<nav::DeckNavigation> build_navigation(const Scene& scene);
+
 /// Builds (again) only the ship's motion record of `scene` into `world`: for a session whose sea
 /// state changes while it runs. The record of an RAO scene is synthesised (a few tenths of a s).
 void build_motion(const Scene& scene, World& world);

@@ -1,5 +1,6 @@
 #include "server/session/SessionHost.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -106,6 +107,10 @@ void SessionHost::rebuild_run(std::uint64_t seed) {
   std::unique_ptr<scene::Run> fresh(new scene::Run(scene::make_run(scene_, world_, seed, options_.threads)));
   for (const auto& d : scene_.topology.doors) world_.navigation->set_door_open(d.name, d.open);
   run_ = std::move(fresh);
+  if (!blocked_.empty()) {  // the blocked areas go too
+    blocked_.clear();
+    rebuild_navigation();
+  }
   seed_ = seed;
   groups_.clear();
   for (std::uint32_t id = 0; id < run_->group_names.size(); ++id) groups_[run_->group_names[id]].push_back(id);
@@ -331,7 +336,8 @@ void SessionHost::on_crew(const CrewAction& c) {
       return;
     case CrewActionKind::CREW_BLOCK_AREA:
     case CrewActionKind::CREW_UNBLOCK_AREA:
-      return reject_input(c, "blocking an arbitrary area is not supported: close a door of the scene instead");
+      block_area(*p, c, c.kind() == CrewActionKind::CREW_BLOCK_AREA);
+      return;
   }
   reject_input(c, "unknown crew action " + std::to_string(static_cast<int>(c.kind())));
 }
@@ -395,6 +401,60 @@ void SessionHost::on_control(const SessionControl& c) {
       return reject_input(c, "unknown session control " + std::to_string(static_cast<int>(c.kind())));
   }
   info_changed_ = true;
+}
+
+void SessionHost::rebuild_navigation() {
+  // The navigation meshes know only the zones baked into them: the scene's doors, and now the
+  // blocked areas as doors that stay closed. The meshes are built again (or read from their cache)
+  // and the doors set as they are now; every agent replans.
+  scene::Scene sc = scene_;
+  for (const auto& b : blocked_) sc.topology.doors.push_back(b);
+  auto fresh = scene::build_navigation(sc);
+  for (const auto& d : world_.navigation->topology().doors)  // the scene's doors as they are now
+    if (std::any_of(scene_.topology.doors.begin(), scene_.topology.doors.end(), [&](const nav::Door& s) { return s.name == d.name; }))
+      fresh->set_door_open(d.name, d.open);
+  run_->sim.set_navigation(fresh.get());
+  world_.navigation = std::move(fresh);
+}
+
+void SessionHost::block_area(const ParticipantInfo& p, const CrewAction& c, bool block) {
+  const std::uint16_t deck = deck_for(p, c.deck());
+  const Vec2 lo(std::min(c.x0(), c.x1()), std::min(c.y0(), c.y1())), hi(std::max(c.x0(), c.x1()), std::max(c.y0(), c.y1()));
+  auto same = [&](const nav::Door& b) { return b.deck == deck && (b.min - lo).norm() < 1e-6 && (b.max - hi).norm() < 1e-6; };
+  const auto it = std::find_if(blocked_.begin(), blocked_.end(), same);
+  if (!block) {
+    if (it == blocked_.end()) throw std::invalid_argument("no blocked area with these corners on deck " + std::to_string(deck));
+    const std::string name = it->name;
+    blocked_.erase(it);
+    rebuild_navigation();
+    emit(EventKind::EVENT_AREA_UNBLOCKED, p.id()).subject(name);
+    return;
+  }
+  if (it != blocked_.end()) throw std::invalid_argument("that area is already blocked (" + it->name + ")");
+  const Vec2 size = hi - lo;
+  if (size.minCoeff() < 0.2 || size.maxCoeff() > 20.0 || size.prod() > 400.0)
+    throw std::invalid_argument("a blocked area must be 0.2 to 20 m on each side");
+  if (blocked_.size() >= 32) throw std::invalid_argument("32 areas are blocked already: unblock one first");
+  const crowd::Crowd& cr = run_->sim.crowd();
+  std::size_t inside = 0;
+  for (std::size_t i = 0; i < cr.size(); ++i)
+    if (cr.deck[i] == deck && cr.status[i] != crowd::AgentStatus::Arrived && cr.status[i] != crowd::AgentStatus::Removed &&
+        (cr.position[i].array() >= lo.array()).all() && (cr.position[i].array() <= hi.array()).all())
+      ++inside;
+  if (inside > 0) throw std::invalid_argument(std::to_string(inside) + " people are inside the area: it cannot be blocked on them");
+  nav::Door b;
+  b.name = "area-" + std::to_string(next_area_++);
+  b.deck = deck;
+  b.min = lo;
+  b.max = hi;
+  b.open = false;
+  blocked_.push_back(b);
+  rebuild_navigation();
+  Event& e = emit(EventKind::EVENT_AREA_BLOCKED, p.id());
+  e.subject(b.name);
+  std::ostringstream d;
+  d << lo.x() << " " << lo.y() << " to " << hi.x() << " " << hi.y() << " on deck " << deck;
+  e.detail(d.str());
 }
 
 void SessionHost::set_sea_state(double hs, double tp, double heading_rad) {

@@ -93,6 +93,9 @@ class SessionHost {
   void rebuild_run(std::uint64_t seed);
   void spawn_avatar(ParticipantInfo& p);
   void set_sea_state(double hs, double tp, double heading_rad);
+  void block_area(const ParticipantInfo& p, const CrewAction& c, bool block);
+  /// The decks' navigation again: the scene's doors as they are now, plus the blocked areas.
+  void rebuild_navigation();
   /// The participant `id`, or nullptr with a rejection made.
   const ParticipantInfo* sender(std::uint32_t id, const char* topic);
   Event& emit(EventKind kind, std::uint32_t participant = 0, std::int32_t agent = -1);
@@ -119,6 +122,8 @@ class SessionHost {
   std::uint32_t avatars_spawned_{0};  // in this run, present or gone
   double hs_{0.0}, tp_{0.0}, heading_{0.0};
   std::map<std::string, std::vector<std::uint32_t>> groups_;  // population name -> agent ids
+  std::vector<nav::Door> blocked_;   // areas blocked by crew, as closed doors
+  std::uint32_t next_area_{1};
 };
 
 }  // namespace velos::server

@@ -296,3 +296,41 @@ TEST(SessionHost, RecordedInputsAfterAResetInOneTurnAreApplied) {
   ASSERT_EQ(h.participants().size(), 2u);
   EXPECT_EQ(h.participants()[1].name(), "late");
 }
+
+// A crew member blocks an area across the starboard corridor: group B, which walks it, has no
+// route and stays behind it; unblocked, they get through. People inside an area cannot be blocked
+// in, an area is blocked once, and only a blocked area can be unblocked.
+TEST(SessionHost, CrewBlocksAndUnblocksAnArea) {
+  SessionHost h = host();
+  h.apply(join("crew", Role::ROLE_CREW));
+  auto area = [&](CrewActionKind k, double x0, double y0, double x1, double y1) {
+    CrewAction c = crew(1, k, "", x0, y0);
+    c.x1(x1);
+    c.y1(y1);
+    return c;
+  };
+  h.apply(area(CrewActionKind::CREW_BLOCK_AREA, -9.0, -5.6, -8.4, -3.2));  // across the corridor, ahead of B
+  h.apply(area(CrewActionKind::CREW_BLOCK_AREA, -9.0, -5.6, -8.4, -3.2));
+  h.apply(area(CrewActionKind::CREW_BLOCK_AREA, -19.0, -6.0, -15.0, -3.0));  // where group B stands
+  h.apply(area(CrewActionKind::CREW_UNBLOCK_AREA, 0.0, 0.0, 1.0, 1.0));
+  auto events = h.take_events();
+  ASSERT_EQ(of_kind(events, EventKind::EVENT_AREA_BLOCKED).size(), 1u);
+  const auto rejected = of_kind(events, EventKind::EVENT_REJECTED);
+  ASSERT_EQ(rejected.size(), 3u);
+  EXPECT_NE(rejected[0].detail().find("already blocked"), std::string::npos);
+  EXPECT_NE(rejected[1].detail().find("people are inside"), std::string::npos);
+  EXPECT_NE(rejected[2].detail().find("no blocked area"), std::string::npos);
+  auto max_x_of_group_b = [&] {
+    double x = -1e9;
+    for (std::uint32_t id = 8; id < 16; ++id) x = std::max(x, h.sim().crowd().position[h.sim().slot_of(id)].x());
+    return x;
+  };
+  for (int k = 0; k < 400; ++k) h.step();  // 20 s: long enough to have reached the lounge
+  EXPECT_LT(max_x_of_group_b(), -9.0);
+  h.apply(area(CrewActionKind::CREW_UNBLOCK_AREA, -8.4, -3.2, -9.0, -5.6));  // the corners in any order
+  events = h.take_events();
+  for (const auto& e : of_kind(events, EventKind::EVENT_REJECTED)) ADD_FAILURE() << e.detail();
+  EXPECT_EQ(of_kind(events, EventKind::EVENT_AREA_UNBLOCKED).size(), 1u);
+  for (int k = 0; k < 600; ++k) h.step();
+  EXPECT_GT(max_x_of_group_b(), -6.0);
+}
