@@ -107,22 +107,29 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const std::map<s
     db_ = nullptr;
     throw std::runtime_error("cannot create the recording " + file_ + ": " + msg);
   }
-  // WAL: a reader (sqlite3, a report) can open the file while the session still runs, and a
-  // crash loses only what was not committed (commit() runs about once a second).
-  exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
-  exec("CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT);"
-       "CREATE TABLE inputs(seq INTEGER PRIMARY KEY, run INTEGER, tick INTEGER, topic TEXT, participant INTEGER, summary TEXT, cdr BLOB);"
-       "CREATE TABLE frames(run INTEGER, tick INTEGER, t REAL, agent INTEGER, deck INTEGER, x REAL, y REAL, vx REAL, vy REAL,"
-       " status INTEGER, flags INTEGER, PRIMARY KEY(run, tick, agent)) WITHOUT ROWID;"
-       "CREATE TABLE events(seq INTEGER, tick INTEGER, t REAL, kind TEXT, agent INTEGER, participant INTEGER,"
-       " client TEXT, subject TEXT, detail TEXT);");
-  check(sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO meta VALUES(?, ?);", -1, &meta_, nullptr), "prepare");
-  check(sqlite3_prepare_v2(db_, "INSERT INTO inputs VALUES(?, ?, ?, ?, ?, ?, ?);", -1, &input_, nullptr), "prepare");
-  check(sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO frames VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?);", -1, &frame_, nullptr), "prepare");
-  check(sqlite3_prepare_v2(db_, "INSERT INTO events VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?);", -1, &event_, nullptr), "prepare");
-  exec("BEGIN;");
-  set_meta("format", kRecordingFormat);
-  for (const auto& [k, v] : meta) set_meta(k, v);
+  try {
+    // WAL: a reader (sqlite3, a report) can open the file while the session still runs, and a
+    // crash loses only what was not committed (commit() runs about once a second).
+    exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
+    exec("CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT);"
+         "CREATE TABLE inputs(seq INTEGER PRIMARY KEY, run INTEGER, tick INTEGER, topic TEXT, participant INTEGER, summary TEXT, cdr BLOB);"
+         "CREATE TABLE frames(run INTEGER, tick INTEGER, t REAL, agent INTEGER, deck INTEGER, x REAL, y REAL, vx REAL, vy REAL,"
+         " status INTEGER, flags INTEGER, PRIMARY KEY(run, tick, agent)) WITHOUT ROWID;"
+         "CREATE TABLE events(seq INTEGER, tick INTEGER, t REAL, kind TEXT, agent INTEGER, participant INTEGER,"
+         " client TEXT, subject TEXT, detail TEXT);");
+    check(sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO meta VALUES(?, ?);", -1, &meta_, nullptr), "prepare");
+    check(sqlite3_prepare_v2(db_, "INSERT INTO inputs VALUES(?, ?, ?, ?, ?, ?, ?);", -1, &input_, nullptr), "prepare");
+    check(sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO frames VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?);", -1, &frame_, nullptr), "prepare");
+    check(sqlite3_prepare_v2(db_, "INSERT INTO events VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?);", -1, &event_, nullptr), "prepare");
+    exec("BEGIN;");
+    set_meta("format", kRecordingFormat);
+    for (const auto& [k, v] : meta) set_meta(k, v);
+  } catch (...) {  // a half-made recording does not keep its handle open
+    for (sqlite3_stmt* st : {input_, frame_, event_, meta_}) sqlite3_finalize(st);
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
 }
 
 SessionWriter::~SessionWriter() {
