@@ -57,7 +57,8 @@ inline std::shared_ptr<ship::MotionSource> beam_seas() {
 struct CrowdOnDeck {
   std::unique_ptr<OpenDeck> deck;
   std::unique_ptr<crowd::Simulation> sim;
-  explicit CrowdOnDeck(std::size_t n, double dt = 0.05, unsigned threads = 1, double body_radius = 0.0) {
+  /// `as_scenes`: with the scenes' defaults, body exclusion (0.2 m) and the speed-density relation.
+  explicit CrowdOnDeck(std::size_t n, double dt = 0.05, unsigned threads = 1, bool as_scenes = false) {
     const double width = std::sqrt(2.0 * static_cast<double>(n) / 4.0);
     const double length = 4.0 * width;
     deck = std::make_unique<OpenDeck>(length, width);
@@ -78,7 +79,10 @@ struct CrowdOnDeck {
     cfg.threads = threads;
     cfg.effects.tipping = true;
     cfg.deck_height[5] = 12.0;
-    cfg.body_radius = body_radius;
+    if (as_scenes) {
+      cfg.body_radius = 0.2;
+      cfg.speed_density.enabled = true;
+    }
     sim = std::make_unique<crowd::Simulation>(std::move(c), std::vector<crowd::Mind>{evacuation_mind()}, beam_seas(), cfg,
                                               deck.get());
     for (int k = 0; k < 5; ++k) sim->step();  // plan the routes and get moving
