@@ -143,6 +143,9 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
                static_cast<unsigned long long>(host.sim().tick()), host.sim().time(), host.sim().crowd().arrived_count(),
                host.sim().crowd().size() - host.sim().avatar_count(), static_cast<unsigned long long>(st.frames),
                st.failed_writes ? ", some writes failed (dropped)" : "");
+  if (st.reliable_skipped > 0)
+    std::fprintf(stderr, "velos-server: %llu ticks were not sent to a recorder that had fallen behind\n",
+                 static_cast<unsigned long long>(st.reliable_skipped));
   return app::kExitOk;
 }
 
