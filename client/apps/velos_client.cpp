@@ -13,6 +13,7 @@
 #include "client/session/ScriptedSession.hpp"
 #include "client/session/SessionClient.hpp"
 #include "common/app/CliMain.hpp"
+#include "idl/transport/AgentCodes.hpp"
 
 using namespace velos;
 using Clock = std::chrono::steady_clock;
@@ -47,13 +48,14 @@ const char* status_name(SessionStatus s) {
 void print_follow_line(const client::SessionView& v, const client::WholeFrame& f) {
   std::size_t moving = 0, arrived = 0, mii = 0, avatars = 0;
   for (const auto& a : f.agents) {
-    if (a.flags() & 1) {
+    namespace status = transport::agent_status;
+    if (a.flags() & transport::agent_flag::kAvatar) {
       ++avatars;
       continue;
     }
-    moving += a.status() == 2;
-    mii += a.status() == 3;
-    arrived += a.status() == 4;
+    moving += a.status() == status::kMoving;
+    mii += a.status() == status::kInterrupted;
+    arrived += a.status() == status::kArrived;
   }
   const auto& s = v.session();
   std::printf("t=%.1fs tick=%llu %s agents=%zu moving=%zu mii=%zu arrived=%zu avatars=%zu participants=%zu\n", f.sim_time,

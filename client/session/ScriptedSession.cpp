@@ -3,6 +3,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "idl/transport/AgentCodes.hpp"
+
 namespace velos::client {
 
 using script::ActionKind;
@@ -34,12 +36,13 @@ void ScriptedSession::count(const Event& e) {
 void ScriptedSession::count(const WholeFrame& f) {
   agents_ = arrived_ = moving_ = interrupted_ = waiting_ = 0;
   for (const AgentState& a : f.agents) {
-    if (a.flags() & 1) continue;  // avatars are not the crowd
+    namespace status = transport::agent_status;
+    if (a.flags() & transport::agent_flag::kAvatar) continue;  // avatars are not the crowd
     ++agents_;
-    arrived_ += a.status() == 4;
-    moving_ += a.status() == 2;
-    interrupted_ += a.status() == 3;
-    waiting_ += a.status() <= 1;
+    arrived_ += a.status() == status::kArrived;
+    moving_ += a.status() == status::kMoving;
+    interrupted_ += a.status() == status::kInterrupted;
+    waiting_ += a.status() == status::kWaiting || a.status() == status::kResponding;
   }
 }
 

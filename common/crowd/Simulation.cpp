@@ -62,7 +62,8 @@ Simulation::Simulation(Crowd crowd, std::vector<Mind> minds, std::shared_ptr<con
       navigation_(navigation),
       pool_(config_.threads),
       grid_(grid_cell(minds_, config_.effects)),
-      body_grid_(std::max(0.05, 2.0 * config_.body_radius)) {
+      body_grid_(std::max(0.05, 2.0 * config_.body_radius)),
+      density_radius_(std::min(config_.speed_density.radius, grid_cell(minds_, config_.effects))) {
   if (!(config_.dt > 0.0)) throw std::invalid_argument("Simulation: dt must be positive");
   if (!motion_) throw std::invalid_argument("Simulation: a motion source is required");
   if (minds_.empty()) throw std::invalid_argument("Simulation: at least one mind is required");
@@ -181,7 +182,7 @@ double Simulation::density_factor(std::size_t i) const {
   const Vec2 p = crowd_.position[i];
   const double speed = crowd_.velocity[i].norm();
   const Vec2 ahead = speed > 0.05 ? Vec2(crowd_.velocity[i] / speed) : Vec2(Vec2::Zero());
-  const double r = std::min(sd.radius, grid_cell(minds_, config_.effects));
+  const double r = density_radius_;
   int n = 0;
   grid_.for_each_within(p, r, [&](std::uint32_t j, const Vec2& pj) {
     if (j != i && crowd_.deck[j] == crowd_.deck[i] && (pj - p).dot(ahead) >= 0.0) ++n;

@@ -133,6 +133,7 @@ class Simulation {
   ship::ShipState ship_;
   NeighbourGrid grid_;
   NeighbourGrid body_grid_;  // over tentative positions, cells of one contact distance
+  double density_radius_;    // m: speed_density.radius, at most a grid cell (one query of 3x3 cells)
   std::vector<Event> events_;
   // Per-tick scratch, one slot per agent.
   std::vector<std::uint8_t> on_deck_;

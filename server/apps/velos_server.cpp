@@ -3,15 +3,13 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <ctime>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
 #include "common/app/CliMain.hpp"
 #include "common/scene/SceneLoader.hpp"
 #include "idl/transport/Participant.hpp"
 #include "server/session/LiveSession.hpp"
+#include "server/session/RecordedRun.hpp"
 #include "server/session/Replay.hpp"
 #include "server/session/SessionHost.hpp"
 
@@ -42,20 +40,6 @@ struct Options {
   std::string record;
   std::string replay;
 };
-
-std::string file_text(const std::string& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
 
 transport::ParticipantOptions participant_options(const Options& o) {
   transport::ParticipantOptions po;
@@ -91,15 +75,7 @@ int serve(const Options& o) {
   lo.intake.client_timeout = o.client_timeout;
   if (!o.record.empty()) {
     lo.record = o.record;
-    lo.meta = {{"scene_file", std::filesystem::absolute(sc.file).string()},
-               {"scene_text", file_text(sc.file)},
-               {"scene", sc.name},
-               {"case", sc.case_name},
-               {"seed", std::to_string(ho.seed)},
-               {"dt", std::to_string(sc.dt)},
-               {"wait_start", ho.wait_start ? "1" : "0"},
-               {"avatar_speed", std::to_string(ho.avatar_speed)},
-               {"recorded_at", utc_now()}};
+    lo.meta = server::recording_meta(sc, ho);
   }
   server::SessionHost host(std::move(sc), ho);
   transport::Participant participant(participant_options(o));

@@ -5,6 +5,15 @@
 
 namespace velos::server {
 
+namespace status = transport::agent_status;
+static_assert(status::kWaiting == static_cast<std::uint8_t>(crowd::AgentStatus::Waiting) &&
+                  status::kResponding == static_cast<std::uint8_t>(crowd::AgentStatus::Responding) &&
+                  status::kMoving == static_cast<std::uint8_t>(crowd::AgentStatus::Moving) &&
+                  status::kInterrupted == static_cast<std::uint8_t>(crowd::AgentStatus::Interrupted) &&
+                  status::kArrived == static_cast<std::uint8_t>(crowd::AgentStatus::Arrived) &&
+                  status::kRemoved == static_cast<std::uint8_t>(crowd::AgentStatus::Removed),
+              "the wire's status codes are the core's AgentStatus values");
+
 std::uint64_t monotonic_ns() {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -40,9 +49,9 @@ void to_wire(const crowd::Simulation& sim, std::uint64_t stamp_ns, std::vector<A
       a.vy(static_cast<float>(c.velocity[i].y()));
       a.status(static_cast<uint8_t>(c.status[i]));
       std::uint8_t flags = 0;
-      if (c.role[i] == crowd::AgentRole::Avatar) flags |= kFlagAvatar;
-      if (c.role[i] == crowd::AgentRole::Crew) flags |= kFlagCrew;
-      if (c.on_stair[i] != crowd::kNoStair) flags |= kFlagOnStair;
+      if (c.role[i] == crowd::AgentRole::Avatar) flags |= transport::agent_flag::kAvatar;
+      if (c.role[i] == crowd::AgentRole::Crew) flags |= transport::agent_flag::kCrew;
+      if (c.on_stair[i] != crowd::kNoStair) flags |= transport::agent_flag::kOnStair;
       a.flags(flags);
     }
   }

@@ -6,14 +6,10 @@
 #include <velosPubSubTypes.h>
 
 #include "common/crowd/Simulation.hpp"
+#include "idl/transport/AgentCodes.hpp"
 #include "idl/transport/Topics.hpp"
 
 namespace velos::server {
-
-/// AgentState.flags bits.
-inline constexpr std::uint8_t kFlagAvatar = 1;
-inline constexpr std::uint8_t kFlagCrew = 2;
-inline constexpr std::uint8_t kFlagOnStair = 4;
 
 /// The tick's agents in id order, split into chunks of at most `per_chunk` (at least one chunk,
 /// empty for an empty crowd). `stamp_ns` goes into every chunk.

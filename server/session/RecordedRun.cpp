@@ -1,6 +1,7 @@
 #include "server/session/RecordedRun.hpp"
 
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <sstream>
 
@@ -15,7 +16,26 @@ std::string file_text(const std::filesystem::path& p) {
   s << in.rdbuf();
   return s.str();
 }
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
 }  // namespace
+
+std::map<std::string, std::string> recording_meta(const scene::Scene& sc, const HostOptions& o) {
+  return {{"scene_file", std::filesystem::absolute(sc.file).string()},
+          {"scene_text", file_text(sc.file)},
+          {"scene", sc.name},
+          {"case", sc.case_name},
+          {"seed", std::to_string(o.seed)},
+          {"dt", std::to_string(sc.dt)},
+          {"wait_start", o.wait_start ? "1" : "0"},
+          {"avatar_speed", std::to_string(o.avatar_speed)},
+          {"recorded_at", utc_now()}};
+}
 
 std::unique_ptr<SessionHost> host_of_recording(const SessionReader& rec) {
   const std::filesystem::path scene_file = rec.meta("scene_file");

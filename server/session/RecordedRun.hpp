@@ -2,6 +2,7 @@
 /// The recorded inputs of a session applied again, each at its recorded tick, to a host built from
 /// the recording's scene and seed: what a replay and a report of a recording both run.
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -10,7 +11,11 @@
 
 namespace velos::server {
 
-/// The host of the recorded session at tick 0, before any input.
+/// What a recording keeps of its session to build it again (its meta rows): the scene file's
+/// absolute path and text, case, seed, dt, the host's options, the time it was made (UTC).
+std::map<std::string, std::string> recording_meta(const scene::Scene& scene, const HostOptions& options);
+
+/// The host of the recorded session at tick 0, before any input (from recording_meta's rows).
 std::unique_ptr<SessionHost> host_of_recording(const SessionReader& recording);
 
 struct RecordedRunHooks {

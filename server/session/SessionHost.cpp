@@ -87,17 +87,17 @@ SessionHost::SessionHost(scene::Scene scene, HostOptions options)
       seed_(options.seed),
       status_(options.wait_start ? SessionStatus::SESSION_WAITING : SessionStatus::SESSION_RUNNING),
       speed_(options.speed) {
-  if (scene_.motion.source == scene::MotionSourceKind::Rao) {
-    hs_ = scene_.motion.spectrum.hs;
-    tp_ = scene_.motion.spectrum.tp;
-    heading_ = scene_.motion.heading_deg * std::numbers::pi / 180.0;
-  }
-  for (std::uint32_t id = 0; id < run_->group_names.size(); ++id) groups_[run_->group_names[id]].push_back(id);
+  index_groups();
   const std::size_t most = static_cast<std::size_t>(transport::kMaxChunks) * transport::kAgentsPerChunk - kMaxAvatarsPerRun;
   if (run_->sim.crowd().size() > most)
     throw scene::InputError(scene_.file, 0, 0,
                             "a session of " + std::to_string(run_->sim.crowd().size()) + " agents is more than its frames can carry",
                             "at most " + std::to_string(most) + " agents in a live session (velos-sim runs any number)");
+}
+
+void SessionHost::index_groups() {
+  groups_.clear();
+  for (std::uint32_t id = 0; id < run_->group_names.size(); ++id) groups_[run_->group_names[id]].push_back(id);
 }
 
 void SessionHost::rebuild_run(std::uint64_t seed) {
@@ -112,8 +112,7 @@ void SessionHost::rebuild_run(std::uint64_t seed) {
     rebuild_navigation();
   }
   seed_ = seed;
-  groups_.clear();
-  for (std::uint32_t id = 0; id < run_->group_names.size(); ++id) groups_[run_->group_names[id]].push_back(id);
+  index_groups();
   // A changed sea state stays changed.
   if (scene_.motion.source == scene::MotionSourceKind::Rao && world_.motion)
     run_->sim.set_motion(std::make_shared<ship::ShiftedMotion>(world_.motion, run_->motion_offset));
@@ -389,12 +388,12 @@ void SessionHost::on_control(const SessionControl& c) {
     case ControlKind::CONTROL_SEA_STATE:
       if (!(c.a() > 0.0 && c.a() <= 30.0 && c.b() >= 2.0 && c.b() <= 40.0))
         return reject_input(c, "a sea state needs 0 < hs <= 30 m and 2 <= tp <= 40 s");
-      set_sea_state(c.a(), c.b(), heading_);
-      emit(EventKind::EVENT_SEA_STATE_CHANGED, p->id()).detail("hs " + std::to_string(hs_) + " m, tp " + std::to_string(tp_) + " s");
+      set_sea_state(c.a(), c.b(), sea().heading);
+      emit(EventKind::EVENT_SEA_STATE_CHANGED, p->id()).detail("hs " + std::to_string(c.a()) + " m, tp " + std::to_string(c.b()) + " s");
       break;
     case ControlKind::CONTROL_HEADING:
       if (!(std::abs(c.a()) <= 1e6)) return reject_input(c, "a heading must be a finite angle in rad");
-      set_sea_state(hs_, tp_, c.a());
+      set_sea_state(sea().hs, sea().tp, c.a());
       emit(EventKind::EVENT_SEA_STATE_CHANGED, p->id()).detail("heading " + std::to_string(c.a() * 180.0 / std::numbers::pi) + " deg");
       break;
     default:
@@ -457,6 +456,11 @@ void SessionHost::block_area(const ParticipantInfo& p, const CrewAction& c, bool
   e.detail(d.str());
 }
 
+SessionHost::SeaState SessionHost::sea() const {
+  if (scene_.motion.source != scene::MotionSourceKind::Rao) return {};  // still water, or a record
+  return {scene_.motion.spectrum.hs, scene_.motion.spectrum.tp, scene_.motion.heading_deg * std::numbers::pi / 180.0};
+}
+
 void SessionHost::set_sea_state(double hs, double tp, double heading_rad) {
   if (scene_.motion.source != scene::MotionSourceKind::Rao)
     throw std::invalid_argument("the sea state can change only in a scene whose ship motion comes from RAOs "
@@ -471,9 +475,6 @@ void SessionHost::set_sea_state(double hs, double tp, double heading_rad) {
   scene_.motion = changed.motion;
   world_.motion = record.motion;
   world_.variance_outside_rao = record.variance_outside_rao;
-  hs_ = hs;
-  tp_ = tp;
-  heading_ = heading_rad;
   // The new sea from the run's own point in the record: the waves change, the clock does not.
   run_->sim.set_motion(std::make_shared<ship::ShiftedMotion>(world_.motion, run_->motion_offset));
 }
@@ -513,9 +514,10 @@ SessionInfo SessionHost::session_info() const {
   s.agents(static_cast<std::uint32_t>(run_->sim.crowd().size()));
   s.arrived(static_cast<std::uint32_t>(run_->sim.crowd().arrived_count()));
   s.speed(speed_);
-  s.hs(hs_);
-  s.tp(tp_);
-  s.heading(heading_);
+  const SeaState now = sea();
+  s.hs(now.hs);
+  s.tp(now.tp);
+  s.heading(now.heading);
   s.participants(participants_);
   return s;
 }

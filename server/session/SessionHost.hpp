@@ -92,7 +92,12 @@ class SessionHost {
   void remove(std::uint32_t participant, const char* why);
   void rebuild_run(std::uint64_t seed);
   void spawn_avatar(ParticipantInfo& p);
+  struct SeaState {
+    double hs{0.0}, tp{0.0}, heading{0.0};  // m, s, rad; zeros when the motion is not from RAOs
+  };
+  [[nodiscard]] SeaState sea() const;
   void set_sea_state(double hs, double tp, double heading_rad);
+  void index_groups();
   void block_area(const ParticipantInfo& p, const CrewAction& c, bool block);
   /// The decks' navigation again: the scene's doors as they are now, plus the blocked areas.
   void rebuild_navigation();
@@ -120,7 +125,6 @@ class SessionHost {
   std::uint64_t generation_{0};
   std::uint32_t resets_{0};
   std::uint32_t avatars_spawned_{0};  // in this run, present or gone
-  double hs_{0.0}, tp_{0.0}, heading_{0.0};
   std::map<std::string, std::vector<std::uint32_t>> groups_;  // population name -> agent ids
   std::vector<nav::Door> blocked_;   // areas blocked by crew, as closed doors
   std::uint32_t next_area_{1};

@@ -95,19 +95,21 @@ TEST(MultiUserSession, CrewDesignerPassengerAndObserverThenReplay) {
   const Db db(rec);
   // The crew opened D3 at 5 s; before that, group A (agents 0-7, behind it) had no route, and none
   // of them arrived before it opened; all did after, through the doorway (x -7.0..-6.4, |y| 3.4..5.4).
+  // The script acts when it sees 5 s; the server applies it at its next tick or the one after.
+  const double dt = db.number("SELECT value FROM meta WHERE key = 'dt'");
   const double opened = db.number("SELECT tick FROM events WHERE kind = 'door_opened' AND subject = 'D3'");
   ASSERT_FALSE(std::isnan(opened));
-  EXPECT_NEAR(opened * 0.05, 5.0, 0.11);
+  EXPECT_NEAR(db.number("SELECT t FROM events WHERE kind = 'door_opened'"), 5.0, 2 * dt + 1e-9);
   EXPECT_EQ(db.number("SELECT count(*) FROM events WHERE kind = 'no_route' AND agent < 8"), 8);
   EXPECT_EQ(db.number("SELECT count(*) FROM events WHERE kind = 'arrived' AND agent < 8 AND tick > " + std::to_string(opened)), 8);
   EXPECT_EQ(db.number("SELECT count(*) FROM events WHERE kind = 'arrived'"), 16);
   EXPECT_EQ(db.number("SELECT count(DISTINCT agent) FROM frames WHERE agent < 8 AND x > -6.0 AND y > 3.4 AND y < 5.4"), 8);
-  EXPECT_EQ(db.number("SELECT max(x) FROM frames WHERE agent < 8 AND tick < " + std::to_string(opened)) < -6.4, true);
+  EXPECT_LT(db.number("SELECT max(x) FROM frames WHERE agent < 8 AND tick < " + std::to_string(opened)), -6.4);
 
   // The designer paused at 2 s and resumed: no tick passed in between, and both are recorded.
   const double paused = db.number("SELECT tick FROM events WHERE kind = 'paused'");
   const double resumed = db.number("SELECT tick FROM events WHERE kind = 'resumed'");
-  EXPECT_NEAR(paused * 0.05, 2.0, 0.11);
+  EXPECT_NEAR(db.number("SELECT t FROM events WHERE kind = 'paused'"), 2.0, 2 * dt + 1e-9);
   EXPECT_EQ(paused, resumed);
   EXPECT_EQ(db.number("SELECT count(*) FROM events WHERE kind = 'rejected'"), 0);
 

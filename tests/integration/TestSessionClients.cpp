@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "client/session/SessionClient.hpp"
+#include "idl/transport/AgentCodes.hpp"
 #include "tests/support/DomainIds.hpp"
 #include "tests/support/Process.hpp"
 
@@ -115,7 +116,7 @@ TEST(SessionClients, KilledClientIsRemovedAndServerGoesOn) {
   const std::uint64_t tick = watcher.view().frame()->tick;
   ASSERT_TRUE(poll_until(watcher, [&] {
     const auto& f = watcher.view().frame();
-    return f->tick > tick + 10 && f->agents[static_cast<std::size_t>(victim_avatar)].status() == 5;  // removed
+    return f->tick > tick + 10 && f->agents[static_cast<std::size_t>(victim_avatar)].status() == transport::agent_status::kRemoved;
   }, 10s)) << "the server should go on, with the avatar removed";
   ASSERT_TRUE(watcher.control(ControlKind::CONTROL_STOP));
   EXPECT_EQ(server.wait(20s).exit_code, 0);
