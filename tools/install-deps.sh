@@ -11,7 +11,7 @@ packages=(
   # DDS
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   # off-screen rendering, images, video
-  libosmesa6-dev libpng-dev ffmpeg
+  libosmesa6-dev libpng-dev ffmpeg libfreetype-dev fonts-dejavu-core
   # parsing, CLI, logging, storage
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libsqlite3-dev sqlite3
   # plots of the reports (PNG through cairo, SVG)

@@ -8,7 +8,8 @@ SessionView::SessionView(transport::Participant& participant, ViewOptions option
     : session_reader_(participant, transport::kSessionTopic, transport::kSessionQos),
       frame_reader_(participant, options.reliable_frames ? transport::kAgentsReliableTopic : transport::kAgentsTopic,
                     options.reliable_frames ? transport::kRecorderQos : transport::kStreamQos),
-      event_reader_(participant, transport::kEventsTopic, transport::kEventsQos) {}
+      event_reader_(participant, transport::kEventsTopic, transport::kEventsQos),
+      ship_reader_(participant, transport::kShipTopic, transport::kStreamQos) {}
 
 bool SessionView::poll() {
   bool any = false;
@@ -21,6 +22,12 @@ bool SessionView::poll() {
   while (event_reader_.take(e)) {
     ++events_;
     if (on_event) on_event(e);
+    any = true;
+  }
+  ShipState ship;
+  while (ship_reader_.take(ship)) {
+    ship_ = ship;
+    if (on_ship) on_ship(ship);
     any = true;
   }
   while (frame_reader_.take(scratch_)) {

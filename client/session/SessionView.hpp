@@ -1,6 +1,6 @@
 #pragma once
 /// A client's view of a running session: the newest SessionInfo, the newest whole AgentFrame,
-/// and the events, as they arrive.
+/// the newest ShipState, and the events, as they arrive.
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -28,6 +28,8 @@ class SessionView {
 
   [[nodiscard]] const std::optional<SessionInfo>& session() const { return session_; }
   [[nodiscard]] const std::optional<WholeFrame>& frame() const { return frames_.frame(); }
+  /// The ship's newest state (best effort: a slow reader sees the newest, not every tick's).
+  [[nodiscard]] const std::optional<ShipState>& ship() const { return ship_; }
   [[nodiscard]] const FrameAssembler& frames() const { return frames_; }
   /// Whole frames received.
   [[nodiscard]] std::uint64_t frames_received() const { return frames_.completed(); }
@@ -45,12 +47,16 @@ class SessionView {
   std::function<void(const WholeFrame&)> on_frame;
   /// Called for every event.
   std::function<void(const Event&)> on_event;
+  /// Called for every ship state received.
+  std::function<void(const ShipState&)> on_ship;
 
  private:
   transport::Reader<SessionInfoPubSubType> session_reader_;
   transport::Reader<AgentFramePubSubType> frame_reader_;
   transport::Reader<EventPubSubType> event_reader_;
+  transport::Reader<ShipStatePubSubType> ship_reader_;
   std::optional<SessionInfo> session_;
+  std::optional<ShipState> ship_;
   FrameAssembler frames_;
   AgentFrame scratch_;
   std::uint64_t events_{0};

@@ -38,7 +38,19 @@ struct GeometrySpec {
   nav::UpAxis up{nav::UpAxis::Z};
   nav::NavMeshParams navmesh;
   double wall_field_resolution{0.1};  ///< m
+  /// m: walls drawn to this height where a deck's mesh is a floor plan (no wall of its own).
+  double wall_height{2.5};
   std::vector<DeckSpec> decks;
+};
+
+/// A camera the scene declares for pictures and videos (velos-capture --camera NAME).
+struct CameraSpec {
+  std::string name;
+  Vec3 position{Vec3::Zero()};  ///< m, in the frame below
+  Vec3 target{Vec3::Zero()};    ///< m, where it looks
+  double fov_deg{50.0};         ///< vertical field of view
+  bool ship_fixed{false};       ///< true: moves with the ship (the horizon tilts); false: world-fixed
+  Where where;
 };
 
 struct NamedPoint {
@@ -106,6 +118,7 @@ struct Scene {
   std::map<std::string, crowd::Mind> minds;
   std::vector<Population> populations;
   MotionSpec motion;
+  std::vector<CameraSpec> cameras;
   /// The escape route described for the IMO simplified method, if the scene gives one.
   std::optional<analysis::SimplifiedInput> imo_simplified;
 };

@@ -91,7 +91,7 @@ void read_simulation(const YamlReader& r, const YAML::Node& n, Scene& s) {
 }
 
 void read_geometry(const YamlReader& r, const YAML::Node& n, Scene& s) {
-  r.expect_map(n, {"units", "up", "navmesh", "wall_field_resolution", "decks"}, "geometry");
+  r.expect_map(n, {"units", "up", "navmesh", "wall_field_resolution", "wall_height", "decks"}, "geometry");
   if (auto v = n["units"]) {
     const std::string u = r.text(v, "geometry.units");
     if (u == "m") s.geometry.scale = 1.0;
@@ -105,6 +105,7 @@ void read_geometry(const YamlReader& r, const YAML::Node& n, Scene& s) {
     else if (u == "y") s.geometry.up = nav::UpAxis::Y;
     else r.fail(v, "unknown up axis '" + u + "'", "z or y");
   }
+  if (auto v = n["wall_height"]) s.geometry.wall_height = r.number_in(v, "geometry.wall_height", 0.1, 20.0);
   if (auto v = n["wall_field_resolution"]) s.geometry.wall_field_resolution = r.number_in(v, "geometry.wall_field_resolution", 0.02, 1.0);
   if (auto m = n["navmesh"]) {
     r.expect_map(m, {"cell_size", "cell_height", "agent_radius", "agent_height", "max_climb", "max_slope_deg"}, "geometry.navmesh");
@@ -391,6 +392,29 @@ void read_motion(const YamlReader& r, const YAML::Node& n, Scene& s) {
     r.fail(n, "ship-motion effects without a motion source", "a source other than none, or effects: none");
 }
 
+void read_cameras(const YamlReader& r, const YAML::Node& n, Scene& s) {
+  if (!n.IsMap()) r.fail(n, "cameras is not a mapping", "NAME: {position: [x, y, z], target: [x, y, z], fov_deg: F, frame: world|ship}");
+  for (const auto& kv : n) {
+    CameraSpec c;
+    c.name = kv.first.as<std::string>();
+    const std::string what = "camera " + c.name;
+    if (c.name == "overview" || c.name == "top" || c.name == "ship" || c.name.rfind("follow", 0) == 0)
+      r.fail(kv.first, "camera name '" + c.name + "' is a built-in camera's", "another name than overview, top, ship or follow...");
+    r.expect_map(kv.second, {"position", "target", "fov_deg", "frame"}, what);
+    c.position = r.point3(r.child(kv.second, "position", true), what + " position");
+    c.target = r.point3(r.child(kv.second, "target", true), what + " target");
+    if ((c.target - c.position).norm() < 1e-3) r.fail(kv.second, what + " looks at its own position", "a target away from the position");
+    if (auto v = kv.second["fov_deg"]) c.fov_deg = r.number_in(v, what + " fov_deg", 5.0, 150.0);
+    if (auto v = kv.second["frame"]) {
+      const std::string f = r.text(v, what + " frame");
+      if (f == "ship") c.ship_fixed = true;
+      else if (f != "world") r.fail(v, "unknown frame '" + f + "'", "world or ship");
+    }
+    c.where = where_of(r, kv.second);
+    s.cameras.push_back(std::move(c));
+  }
+}
+
 void read_imo_simplified(const YamlReader& r, const YAML::Node& n, Scene& s) {
   r.expect_map(n, {"case", "gamma_delta", "embarkation_launching_min", "allowed_min", "route"}, "imo_simplified");
   analysis::SimplifiedInput in;
@@ -471,7 +495,7 @@ Scene load_scene(const fs::path& path, const std::string& case_name, const std::
   for (const auto& o : overrides) apply_override(doc, o, r);
 
   r.expect_map(doc, {"velos_scene", "name", "description", "simulation", "geometry", "topology", "demographics", "minds",
-                     "populations", "ship_motion", "imo_simplified"}, "the scene");
+                     "populations", "ship_motion", "imo_simplified", "cameras"}, "the scene");
   s.name = r.text(r.child(doc, "name", true), "name");
   if (auto v = doc["description"]) s.description = r.text(v, "description");
   if (auto v = doc["simulation"]) read_simulation(r, v, s);
@@ -486,6 +510,7 @@ Scene load_scene(const fs::path& path, const std::string& case_name, const std::
                        "demographics: FILE, or speed: {min, max} for the population");
   if (auto v = doc["ship_motion"]) read_motion(r, v, s);
   if (auto v = doc["imo_simplified"]) read_imo_simplified(r, v, s);
+  if (auto v = doc["cameras"]) read_cameras(r, v, s);
   return s;
 }
 

@@ -28,6 +28,8 @@ class SessionPublisher {
   void publish_frame(const crowd::Simulation& sim, std::uint64_t stamp_ns);
   /// The chunks last built by publish_frame, for a recorder.
   [[nodiscard]] const std::vector<AgentFrame>& last_frame() const { return chunks_; }
+  /// The ship's state last published with a frame.
+  [[nodiscard]] const ShipState& last_ship() const { return ship_state_; }
   void publish_events(std::vector<Event>& events);
 
   /// Waits until every matched reader has acknowledged the session state, the events and the

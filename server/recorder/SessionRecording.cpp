@@ -116,7 +116,10 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const std::map<s
          "CREATE TABLE frames(run INTEGER, tick INTEGER, t REAL, agent INTEGER, deck INTEGER, x REAL, y REAL, vx REAL, vy REAL,"
          " status INTEGER, flags INTEGER, PRIMARY KEY(run, tick, agent)) WITHOUT ROWID;"
          "CREATE TABLE events(seq INTEGER, tick INTEGER, t REAL, kind TEXT, agent INTEGER, participant INTEGER,"
-         " client TEXT, subject TEXT, detail TEXT);");
+         " client TEXT, subject TEXT, detail TEXT);"
+         "CREATE TABLE ship(run INTEGER, tick INTEGER, t REAL, surge REAL, sway REAL, heave REAL, roll REAL, pitch REAL, yaw REAL,"
+         " hs REAL, tp REAL, heading REAL, PRIMARY KEY(run, tick)) WITHOUT ROWID;");
+    check(sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO ship VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?);", -1, &ship_, nullptr), "prepare");
     check(sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO meta VALUES(?, ?);", -1, &meta_, nullptr), "prepare");
     check(sqlite3_prepare_v2(db_, "INSERT INTO inputs VALUES(?, ?, ?, ?, ?, ?, ?);", -1, &input_, nullptr), "prepare");
     check(sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO frames VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?);", -1, &frame_, nullptr), "prepare");
@@ -125,7 +128,7 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const std::map<s
     set_meta("format", kRecordingFormat);
     for (const auto& [k, v] : meta) set_meta(k, v);
   } catch (...) {  // a half-made recording does not keep its handle open
-    for (sqlite3_stmt* st : {input_, frame_, event_, meta_}) sqlite3_finalize(st);
+    for (sqlite3_stmt* st : {input_, frame_, event_, meta_, ship_}) sqlite3_finalize(st);
     sqlite3_close(db_);
     db_ = nullptr;
     throw;
@@ -204,6 +207,21 @@ void SessionWriter::frame(std::uint32_t run, const std::vector<AgentFrame>& chun
     }
 }
 
+void SessionWriter::ship(std::uint32_t run, const ShipState& ship, const SessionInfo& info) {
+  sqlite3_bind_int64(ship_, 1, run);
+  sqlite3_bind_int64(ship_, 2, static_cast<sqlite3_int64>(ship.tick()));
+  sqlite3_bind_double(ship_, 3, ship.sim_time());
+  for (int k = 0; k < 3; ++k) {
+    sqlite3_bind_double(ship_, 4 + k, ship.translation()[static_cast<std::size_t>(k)]);
+    sqlite3_bind_double(ship_, 7 + k, ship.rotation()[static_cast<std::size_t>(k)]);
+  }
+  sqlite3_bind_double(ship_, 10, info.hs());
+  sqlite3_bind_double(ship_, 11, info.tp());
+  sqlite3_bind_double(ship_, 12, info.heading());
+  check(sqlite3_step(ship_), "ship");
+  sqlite3_reset(ship_);
+}
+
 void SessionWriter::events(const std::vector<Event>& events) {
   for (const Event& e : events) {
     sqlite3_bind_int64(event_, 1, static_cast<sqlite3_int64>(e.seq()));
@@ -227,8 +245,8 @@ void SessionWriter::commit() {
 
 void SessionWriter::close() {
   if (!db_) return;
-  for (sqlite3_stmt* s : {input_, frame_, event_, meta_}) sqlite3_finalize(s);
-  input_ = frame_ = event_ = meta_ = nullptr;
+  for (sqlite3_stmt* s : {input_, frame_, event_, meta_, ship_}) sqlite3_finalize(s);
+  input_ = frame_ = event_ = meta_ = ship_ = nullptr;
   exec("COMMIT;");
   // Fold the write-ahead log back in: the file alone is the whole recording.
   exec("PRAGMA wal_checkpoint(TRUNCATE); PRAGMA journal_mode=DELETE;");
@@ -315,6 +333,31 @@ std::vector<std::pair<std::uint32_t, std::uint64_t>> SessionReader::frame_ticks(
   sqlite3_stmt* s = prepare("SELECT DISTINCT run, tick FROM frames ORDER BY run, tick;");
   while (sqlite3_step(s) == SQLITE_ROW)
     out.emplace_back(static_cast<std::uint32_t>(sqlite3_column_int64(s, 0)), static_cast<std::uint64_t>(sqlite3_column_int64(s, 1)));
+  sqlite3_finalize(s);
+  return out;
+}
+
+std::vector<RecordedShip> SessionReader::ships() const {
+  std::vector<RecordedShip> out;
+  sqlite3_stmt* probe = prepare("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'ship';");
+  const bool present = sqlite3_step(probe) == SQLITE_ROW && sqlite3_column_int(probe, 0) > 0;
+  sqlite3_finalize(probe);
+  if (!present) return out;  // recordings made before the ship was recorded
+  sqlite3_stmt* s = prepare("SELECT run, tick, t, surge, sway, heave, roll, pitch, yaw, hs, tp, heading FROM ship ORDER BY run, tick;");
+  while (sqlite3_step(s) == SQLITE_ROW) {
+    RecordedShip r;
+    r.run = static_cast<std::uint32_t>(sqlite3_column_int64(s, 0));
+    r.tick = static_cast<std::uint64_t>(sqlite3_column_int64(s, 1));
+    r.t = sqlite3_column_double(s, 2);
+    for (int k = 0; k < 3; ++k) {
+      r.translation[k] = sqlite3_column_double(s, 3 + k);
+      r.rotation[k] = sqlite3_column_double(s, 6 + k);
+    }
+    r.hs = sqlite3_column_double(s, 9);
+    r.tp = sqlite3_column_double(s, 10);
+    r.heading = sqlite3_column_double(s, 11);
+    out.push_back(r);
+  }
   sqlite3_finalize(s);
   return out;
 }

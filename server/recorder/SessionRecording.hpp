@@ -8,6 +8,7 @@
 /// `run` counts the session's resets (ticks start from 0 again at each). A frame at (run, tick) is
 /// the state at that tick before the inputs applied at that tick.
 ///   events(seq, tick, t, kind, agent, participant, client, subject, detail)
+///   ship(run, tick, t, surge, sway, heave, roll, pitch, yaw, hs, tp, heading)   with every frame
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -37,6 +38,15 @@ struct RecordedInput {
   std::optional<Input> input;  ///< empty for a timeout
 };
 
+/// The ship's state and the sea state at a recorded frame.
+struct RecordedShip {
+  std::uint32_t run{0};
+  std::uint64_t tick{0};
+  double t{0.0};
+  double translation[3]{}, rotation[3]{};  ///< m, rad
+  double hs{0.0}, tp{0.0}, heading{0.0};   ///< m, s, rad
+};
+
 class SessionWriter {
  public:
   /// Creates (replacing) `file` with `meta` rows. Throws std::runtime_error naming the file.
@@ -48,6 +58,8 @@ class SessionWriter {
   void input(std::uint32_t run, std::uint64_t tick, const Input& input);
   void timeout(std::uint32_t run, std::uint64_t tick, std::uint32_t participant);
   void frame(std::uint32_t run, const std::vector<AgentFrame>& chunks);
+  /// The ship's state published with a frame, and the sea state then.
+  void ship(std::uint32_t run, const ShipState& ship, const SessionInfo& info);
   void events(const std::vector<Event>& events);
   void set_meta(const std::string& key, const std::string& value);
   /// Commits what is written so far: a server killed after this loses nothing before it.
@@ -62,6 +74,7 @@ class SessionWriter {
   sqlite3_stmt* frame_{nullptr};
   sqlite3_stmt* event_{nullptr};
   sqlite3_stmt* meta_{nullptr};
+  sqlite3_stmt* ship_{nullptr};
   std::uint64_t next_input_{1};
   std::string file_;
 };
@@ -84,6 +97,8 @@ class SessionReader {
   /// The agents of the frame at (run, tick), in id order (empty if none).
   [[nodiscard]] std::vector<AgentState> frame(std::uint32_t run, std::uint64_t tick) const;
   [[nodiscard]] std::vector<Event> events() const;
+  /// The ship at every recorded frame, in order (empty for a recording made without it).
+  [[nodiscard]] std::vector<RecordedShip> ships() const;
 
  private:
   sqlite3_stmt* prepare(const char* sql) const;

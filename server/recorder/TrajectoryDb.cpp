@@ -32,7 +32,8 @@ TrajectoryDb::TrajectoryDb(const std::filesystem::path& file, const std::vector<
   exec("CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT);"
        "CREATE TABLE agents(id INTEGER PRIMARY KEY, grp TEXT, role TEXT, demographic INTEGER, max_speed_m_s REAL);"
        "CREATE TABLE samples(tick INTEGER, t REAL, agent INTEGER, deck INTEGER, x REAL, y REAL, vx REAL, vy REAL, status TEXT);"
-       "CREATE TABLE events(tick INTEGER, t REAL, agent INTEGER, kind TEXT);");
+       "CREATE TABLE events(tick INTEGER, t REAL, agent INTEGER, kind TEXT);"
+       "CREATE TABLE ship(tick INTEGER PRIMARY KEY, t REAL, surge REAL, sway REAL, heave REAL, roll REAL, pitch REAL, yaw REAL);");
   exec("BEGIN;");
   sqlite3_stmt* m = nullptr;
   sqlite3_prepare_v2(db_, "INSERT INTO meta VALUES(?, ?);", -1, &m, nullptr);
@@ -45,6 +46,7 @@ TrajectoryDb::TrajectoryDb(const std::filesystem::path& file, const std::vector<
   sqlite3_finalize(m);
   sqlite3_prepare_v2(db_, "INSERT INTO samples VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?);", -1, &sample_, nullptr);
   sqlite3_prepare_v2(db_, "INSERT INTO events VALUES(?, ?, ?, ?);", -1, &event_, nullptr);
+  sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO ship VALUES(?, ?, ?, ?, ?, ?, ?, ?);", -1, &ship_, nullptr);
 }
 
 TrajectoryDb::~TrajectoryDb() {
@@ -79,6 +81,15 @@ void TrajectoryDb::write_agents(const crowd::Crowd& c, const std::vector<std::st
 }
 
 void TrajectoryDb::write_sample(const crowd::Simulation& sim) {
+  const ship::ShipState& ship = sim.ship();
+  sqlite3_bind_int64(ship_, 1, static_cast<sqlite3_int64>(sim.tick()));
+  sqlite3_bind_double(ship_, 2, sim.time());
+  for (int k = 0; k < 3; ++k) {
+    sqlite3_bind_double(ship_, 3 + k, ship.translation[k]);
+    sqlite3_bind_double(ship_, 6 + k, ship.rotation[k]);
+  }
+  if (sqlite3_step(ship_) != SQLITE_DONE) throw std::runtime_error("SQLite " + file_ + ": " + sqlite3_errmsg(db_));
+  sqlite3_reset(ship_);
   const crowd::Crowd& c = sim.crowd();
   for (std::size_t i = 0; i < c.size(); ++i) {
     sqlite3_bind_int64(sample_, 1, static_cast<sqlite3_int64>(sim.tick()));
@@ -110,6 +121,7 @@ void TrajectoryDb::close() {
   if (!db_) return;
   sqlite3_finalize(sample_);
   sqlite3_finalize(event_);
+  sqlite3_finalize(ship_);
   sample_ = event_ = nullptr;
   exec("COMMIT;");
   sqlite3_close(db_);

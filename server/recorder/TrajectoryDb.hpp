@@ -2,7 +2,7 @@
 /// A run's trajectories in one SQLite file: the agents, samples of their state at a fixed
 /// interval, and the events. Tables (docs/outputs.md): meta(key, value); agents(id, grp, role,
 /// demographic, max_speed_m_s); samples(tick, t, agent, deck, x, y, vx, vy, status);
-/// events(tick, t, agent, kind).
+/// events(tick, t, agent, kind); ship(tick, t, surge, sway, heave, roll, pitch, yaw) at each sample.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -36,6 +36,7 @@ class TrajectoryDb {
   sqlite3* db_{nullptr};
   sqlite3_stmt* sample_{nullptr};
   sqlite3_stmt* event_{nullptr};
+  sqlite3_stmt* ship_{nullptr};
   std::string file_;
 };
 

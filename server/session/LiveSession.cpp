@@ -48,7 +48,10 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
   // A frame is recorded with the state at its tick before that tick's inputs (the replay's rule).
   auto publish_frame = [&](bool record) {
     pub.publish_frame(host.sim(), monotonic_ns());
-    if (record) recording([&] { rec->frame(host.resets(), pub.last_frame()); });
+    if (record) recording([&] {
+      rec->frame(host.resets(), pub.last_frame());
+      rec->ship(host.resets(), pub.last_ship(), host.session_info());
+    });
   };
 
   publish_info();

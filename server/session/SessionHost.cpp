@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -505,6 +506,7 @@ void SessionHost::collect_simulation_events() {
 SessionInfo SessionHost::session_info() const {
   SessionInfo s;
   s.scene(scene_.name);
+  s.scene_file(std::filesystem::absolute(scene_.file).string());
   s.scene_case(scene_.case_name);
   s.seed(seed_);
   s.dt(scene_.dt);

@@ -23,8 +23,9 @@ int run_once(const RunOptions& o) {
   scene::Run run = scene::make_run(sc, world, seed);
 
   fs::create_directories(o.out);
+  nlohmann::json overrides = o.overrides;
   TrajectoryDb db(o.out / "trajectories.sqlite",
-                  {{"scene", sc.name}, {"case", sc.case_name}, {"seed", std::to_string(seed)}, {"dt_s", std::to_string(sc.dt)},
+                  {{"scene", sc.name}, {"scene_file", fs::absolute(sc.file).string()}, {"overrides", overrides.dump()}, {"case", sc.case_name}, {"seed", std::to_string(seed)}, {"dt_s", std::to_string(sc.dt)},
                    {"sample_interval_s", std::to_string(sc.sample_interval)}, {"motion_offset_s", std::to_string(run.motion_offset)}});
   db.write_agents(run.sim.crowd(), run.group_names);
   analysis::RunObserver observer(sc);

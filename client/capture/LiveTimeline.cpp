@@ -1,0 +1,138 @@
+#include "client/capture/LiveTimeline.hpp"
+
+#include <stdexcept>
+
+#include "common/scene/SceneLoader.hpp"
+#include "idl/transport/AgentCodes.hpp"
+#include "render/timeline/SourceFiles.hpp"
+
+namespace velos::client {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+render::ShipSample ship_sample(const ShipState& s, const SessionInfo* info) {
+  render::ShipSample out;
+  out.translation = Vec3(s.translation()[0], s.translation()[1], s.translation()[2]);
+  out.rotation = Vec3(s.rotation()[0], s.rotation()[1], s.rotation()[2]);
+  if (info) {
+    out.hs = info->hs();
+    out.tp = info->tp();
+    out.heading = info->heading();
+  }
+  return out;
+}
+
+}  // namespace
+
+LiveTimeline::LiveTimeline(transport::Participant& participant, const std::string& name, std::chrono::milliseconds join_timeout,
+                           const std::optional<fs::path>& scene_override)
+    : client_(participant, ViewOptions{true}) {
+  if (!client_.join(name, Role::ROLE_OBSERVER, join_timeout))
+    throw std::runtime_error("no session answered the join within " + std::to_string(static_cast<double>(join_timeout.count()) / 1000.0) +
+                             " s (domain, partition, transport?)" + (client_.failure().empty() ? "" : ": " + client_.failure()));
+  const SessionInfo& info = *client_.view().session();
+  fs::path file;
+  if (scene_override) file = scene::scene_file(*scene_override);
+  else if (!info.scene_file().empty() && fs::exists(info.scene_file())) file = info.scene_file();
+  else
+    throw std::runtime_error("the session's scene " + info.scene() + " (" + info.scene_file() +
+                             ") is not on this host: give --scene");
+  scene_ = scene::load_scene(file, info.scene_case());
+  timeline_ = std::make_unique<render::Timeline>(scene_);
+  for (const auto& p : info.participants())
+    if (p.avatar() >= 0) timeline_->name(0.0, static_cast<std::uint32_t>(p.avatar()), p.name());
+  client_.view().on_frame = [this](const WholeFrame& f) { on_frame(f); };
+  client_.view().on_ship = [this](const ShipState& s) { on_ship(s); };
+  client_.view().on_event = [this](const Event& e) { on_event(e); };
+  if (const auto& f = client_.view().frame()) on_frame(*f);
+}
+
+void LiveTimeline::on_frame(const WholeFrame& f) {
+  if (f.sim_time + 1e-9 < last_sim_time_) offset_ += last_sim_time_ + scene_.dt;  // a reset
+  last_sim_time_ = f.sim_time;
+  render::Sample s;
+  s.t = timeline_t(f.sim_time);
+  s.agents.reserve(f.agents.size());
+  for (const AgentState& a : f.agents)
+    s.agents.push_back({a.id(), a.deck(), a.x(), a.y(), a.vx(), a.vy(), a.status(), (a.flags() & transport::agent_flag::kAvatar) != 0});
+  pending_.push_back(std::move(s));
+  pending_ticks_.push_back(f.tick);
+  settle(false);
+}
+
+void LiveTimeline::on_ship(const ShipState& s) {
+  const auto& info = client_.view().session();
+  ships_[s.tick()] = ship_sample(s, info ? &*info : nullptr);
+  while (ships_.size() > 512) ships_.erase(ships_.begin());
+  settle(false);
+}
+
+void LiveTimeline::settle(bool all) {
+  // The ship's state of a tick is written just after its frame; it is best effort, so a frame
+  // waits for it a few frames at most, then takes the nearest state received.
+  while (!pending_.empty()) {
+    const std::uint64_t tick = pending_ticks_.front();
+    auto it = ships_.find(tick);
+    if (it == ships_.end() && !all && pending_.size() < 4) return;
+    if (it == ships_.end()) {
+      it = ships_.lower_bound(tick);
+      if (it == ships_.end() && !ships_.empty()) it = std::prev(ships_.end());
+    }
+    render::Sample s = std::move(pending_.front());
+    if (it != ships_.end()) s.ship = it->second;
+    pending_.pop_front();
+    pending_ticks_.pop_front();
+    timeline_->add(std::move(s));
+  }
+}
+
+void LiveTimeline::on_event(const Event& e) {
+  const double t = timeline_t(e.sim_time());
+  switch (e.kind()) {
+    case EventKind::EVENT_MII_STARTED: timeline_->mii(t); break;
+    case EventKind::EVENT_DOOR_OPENED: timeline_->door(t, e.subject(), true); break;
+    case EventKind::EVENT_DOOR_CLOSED: timeline_->door(t, e.subject(), false); break;
+    case EventKind::EVENT_AREA_BLOCKED: {
+      double x0, y0, x1, y1;
+      unsigned deck;
+      if (std::sscanf(e.detail().c_str(), "%lf %lf to %lf %lf on deck %u", &x0, &y0, &x1, &y1, &deck) == 5)
+        timeline_->block(t, {static_cast<std::uint16_t>(deck), Vec2(std::min(x0, x1), std::min(y0, y1)), Vec2(std::max(x0, x1), std::max(y0, y1))},
+                         e.subject(), true);
+      break;
+    }
+    case EventKind::EVENT_AREA_UNBLOCKED: timeline_->block(t, {}, e.subject(), false); break;
+    case EventKind::EVENT_JOINED:
+      if (e.agent() >= 0) timeline_->name(t, static_cast<std::uint32_t>(e.agent()), e.detail());
+      break;
+    case EventKind::EVENT_LEFT:
+      if (e.agent() >= 0) timeline_->unname(t, static_cast<std::uint32_t>(e.agent()));
+      break;
+    case EventKind::EVENT_RESET: timeline_->reset(offset_ + last_sim_time_ + scene_.dt); break;
+    case EventKind::EVENT_FINISHED: finished_ = true; break;
+    default: break;
+  }
+}
+
+bool LiveTimeline::wait_for(double t, std::chrono::milliseconds idle) {
+  auto last_news = std::chrono::steady_clock::now();
+  for (;;) {
+    if (!timeline_->empty() && timeline_->end() >= t - 1e-9) return true;
+    if (finished_ || client_.view().finished()) {
+      // Whatever is still in flight on the reliable topic comes within a moment.
+      const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+      while (std::chrono::steady_clock::now() < until) client_.wait_and_poll(std::chrono::milliseconds(50));
+      settle(true);
+      finished_ = true;
+      return !timeline_->empty() && timeline_->end() >= t - 1e-9;
+    }
+    if (client_.wait_and_poll(std::chrono::milliseconds(100))) last_news = std::chrono::steady_clock::now();
+    else if (std::chrono::steady_clock::now() - last_news > idle) {
+      settle(true);
+      return !timeline_->empty() && timeline_->end() >= t - 1e-9;
+    }
+  }
+}
+
+}  // namespace velos::client

@@ -1,0 +1,51 @@
+#pragma once
+/// A live session as a timeline: joins as an observer over DDS, reads every tick on the reliable
+/// frame topic (as a recorder does), the ship's state and the events, and appends them to a
+/// Timeline that a capture renders while the session runs.
+#include <chrono>
+#include <deque>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "client/session/SessionClient.hpp"
+#include "common/scene/Scene.hpp"
+#include "render/timeline/Timeline.hpp"
+
+namespace velos::client {
+
+class LiveTimeline {
+ public:
+  /// Joins the session on `participant` as observer `name` and waits (up to `join_timeout`) for its
+  /// SessionInfo; the scene is `scene_override`, else the file the server names if it exists here.
+  /// Throws std::runtime_error if no session answers or the scene cannot be found.
+  LiveTimeline(transport::Participant& participant, const std::string& name, std::chrono::milliseconds join_timeout,
+               const std::optional<std::filesystem::path>& scene_override);
+
+  [[nodiscard]] const scene::Scene& scene() const { return scene_; }
+  [[nodiscard]] const render::Timeline& timeline() const { return *timeline_; }
+  /// Reads DDS until the timeline covers `t` (true), or the session ended before it or nothing
+  /// arrived for `idle` (false).
+  bool wait_for(double t, std::chrono::milliseconds idle);
+  [[nodiscard]] bool finished() const { return finished_; }
+
+ private:
+  void on_frame(const WholeFrame& f);
+  void on_ship(const ShipState& s);
+  void on_event(const Event& e);
+  void settle(bool all);
+  double timeline_t(double sim_time) const { return offset_ + sim_time; }
+
+  SessionClient client_;
+  scene::Scene scene_;
+  std::unique_ptr<render::Timeline> timeline_;
+  std::deque<render::Sample> pending_;                     ///< frames waiting for their tick's ship state
+  std::deque<std::uint64_t> pending_ticks_;
+  std::map<std::uint64_t, render::ShipSample> ships_;      ///< by tick, recent
+  double offset_{0.0};                                     ///< timeline time of this run's t = 0 (resets)
+  double last_sim_time_{0.0};
+  bool finished_{false};
+};
+
+}  // namespace velos::client
