@@ -77,3 +77,8 @@ target_compile_definitions(velos-session-bench PRIVATE VELOS_SOURCE_DIR="${PROJE
 velos_warnings(velos-session-bench)
 add_test(NAME integration.session_bench.runs COMMAND velos-session-bench --quick)
 set_tests_properties(integration.session_bench.runs PROPERTIES LABELS integration TIMEOUT 120)
+
+# The renderer through a real OSMesa context: pixels, golden images (tests/data/render/golden).
+velos_test(test_render integration SOURCES integration/render/TestRenderPixels.cpp integration/render/TestGoldenImages.cpp
+  LIBS velos_render)
+velos_test(test_timeline unit SOURCES unit/render/TestTimeline.cpp LIBS velos_timeline)

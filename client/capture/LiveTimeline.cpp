@@ -1,7 +1,9 @@
 #include "client/capture/LiveTimeline.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 
+#include "common/scene/ScenarioRun.hpp"
 #include "common/scene/SceneLoader.hpp"
 #include "idl/transport/AgentCodes.hpp"
 #include "render/timeline/SourceFiles.hpp"
@@ -29,6 +31,13 @@ render::ShipSample ship_sample(const ShipState& s, const SessionInfo* info) {
 LiveTimeline::LiveTimeline(transport::Participant& participant, const std::string& name, std::chrono::milliseconds join_timeout,
                            const std::optional<fs::path>& scene_override)
     : client_(participant, ViewOptions{true}) {
+  // What arrives while joining is kept until the scene (from the SessionInfo) is known: the first
+  // frames of a session that starts as soon as this reader matched come then.
+  std::vector<WholeFrame> early_frames;
+  std::vector<Event> early_events;
+  client_.view().on_frame = [&](const WholeFrame& f) { early_frames.push_back(f); };
+  client_.view().on_ship = [this](const ShipState& s) { on_ship(s); };
+  client_.view().on_event = [&](const Event& e) { early_events.push_back(e); };
   if (!client_.join(name, Role::ROLE_OBSERVER, join_timeout))
     throw std::runtime_error("no session answered the join within " + std::to_string(static_cast<double>(join_timeout.count()) / 1000.0) +
                              " s (domain, partition, transport?)" + (client_.failure().empty() ? "" : ": " + client_.failure()));
@@ -41,12 +50,21 @@ LiveTimeline::LiveTimeline(transport::Participant& participant, const std::strin
                              ") is not on this host: give --scene");
   scene_ = scene::load_scene(file, info.scene_case());
   timeline_ = std::make_unique<render::Timeline>(scene_);
+  // The wire does not say who belongs to which population: the run's start is deterministic, so
+  // it is made here from the scene and seed, as the server made it (the colours of a recording's
+  // capture come the same way).
+  try {
+    const scene::World world = scene::build_world(scene_, nullptr, true);
+    timeline_->set_groups(render::group_indices(scene_, scene::make_run(scene_, world, info.seed()).group_names));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "warning: the populations of %s could not be made (%s): one colour for all\n", scene_.name.c_str(), e.what());
+  }
   for (const auto& p : info.participants())
     if (p.avatar() >= 0) timeline_->name(0.0, static_cast<std::uint32_t>(p.avatar()), p.name());
+  for (const auto& e : early_events) on_event(e);
+  for (const auto& f : early_frames) on_frame(f);
   client_.view().on_frame = [this](const WholeFrame& f) { on_frame(f); };
-  client_.view().on_ship = [this](const ShipState& s) { on_ship(s); };
   client_.view().on_event = [this](const Event& e) { on_event(e); };
-  if (const auto& f = client_.view().frame()) on_frame(*f);
 }
 
 void LiveTimeline::on_frame(const WholeFrame& f) {
@@ -80,11 +98,10 @@ void LiveTimeline::settle(bool all) {
       it = ships_.lower_bound(tick);
       if (it == ships_.end() && !ships_.empty()) it = std::prev(ships_.end());
     }
-    render::Sample s = std::move(pending_.front());
-    if (it != ships_.end()) s.ship = it->second;
+    if (it != ships_.end()) pending_.front().ship.emplace(it->second);
+    timeline_->add(std::move(pending_.front()));
     pending_.pop_front();
     pending_ticks_.pop_front();
-    timeline_->add(std::move(s));
   }
 }
 

@@ -40,6 +40,8 @@ class SessionPublisher {
   [[nodiscard]] int frame_subscribers() const { return agents_.matched(); }
   [[nodiscard]] int session_subscribers() const { return session_.matched(); }
   [[nodiscard]] int recorders() const { return reliable_agents_.matched(); }
+  /// Readers of frames on either topic (a live capture reads the reliable one, as recorders do).
+  [[nodiscard]] int frame_readers() const { return frame_subscribers() + recorders(); }
   [[nodiscard]] const PublishStats& stats() const { return stats_; }
 
  private:

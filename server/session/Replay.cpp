@@ -57,7 +57,7 @@ int replay_session(const std::filesystem::path& file, transport::Participant* pa
     pub.emplace(*participant);
     pub->publish_session(host->session_info());
     if (o.wait_subscribers > 0 &&
-        !transport::wait_until([&] { return pub->frame_subscribers() >= o.wait_subscribers; },
+        !transport::wait_until([&] { return pub->frame_readers() >= o.wait_subscribers; },
                                std::chrono::milliseconds(static_cast<long>(o.wait_timeout * 1000)))) {
       std::fprintf(stderr, "velos-server: no %d subscriber(s) joined within %.1f s\n", o.wait_subscribers, o.wait_timeout);
       return app::kExitFailure;
