@@ -19,6 +19,7 @@ function(velos_test name label)
     VELOS_SERVER="$<TARGET_FILE:velos-server>"
     VELOS_CLIENT="$<TARGET_FILE:velos-client>"
     VELOS_MOTION="$<TARGET_FILE:velos-motion>"
+    VELOS_CAPTURE="$<TARGET_FILE:velos-capture>"
     VELOS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VELOS_SCENE="${PROJECT_SOURCE_DIR}/scenes/ropax-deck5")
   velos_warnings(${name})
@@ -82,3 +83,5 @@ set_tests_properties(integration.session_bench.runs PROPERTIES LABELS integratio
 velos_test(test_render integration SOURCES integration/render/TestRenderPixels.cpp integration/render/TestGoldenImages.cpp
   LIBS velos_render)
 velos_test(test_timeline unit SOURCES unit/render/TestTimeline.cpp LIBS velos_timeline)
+velos_test(test_capture integration TIMEOUT 300 SOURCES integration/TestCapture.cpp LIBS velos_render SQLite::SQLite3)
+add_dependencies(test_capture velos-sim velos-server velos-capture)

@@ -101,7 +101,9 @@ int run(const Options& o) {
     }
   }
   const scene::Scene& sc = live ? session->scene() : file->scene;
-  const render::Timeline& timeline = live ? session->timeline() : *file->timeline;
+  const render::StateSource states =
+      live ? render::StateSource{[&](double t) { return session->at(t); }, [&] { return session->begin(); }, [&] { return session->end(); }}
+           : render::states_of(*file->timeline);
 
   render::Camera camera = [&] {
     try {
@@ -125,20 +127,20 @@ int run(const Options& o) {
   hooks.progress = [&](std::uint64_t d, std::uint64_t n, double t) { progress(d, n, t); };
   if (live) {
     const auto idle = std::chrono::milliseconds(static_cast<long>(o.idle_timeout * 1000));
-    hooks.wait_for = [&](double t) { return session->wait_for(t, idle); };
+    hooks.wait_for = [&session, idle](double t) { return session->wait_for(t, idle); };
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const std::uint64_t frames = render::capture(renderer, model, timeline, camera, plan, *sink, hooks);
+  const std::uint64_t frames = render::capture(renderer, model, states, camera, plan, *sink, hooks);
   sink->close();
   progress.end();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (frames == 0) {
-    std::fprintf(stderr, "velos-capture: no frame in the requested span (the source covers %.2f..%.2f s)\n", timeline.begin(), timeline.end());
+    std::fprintf(stderr, "velos-capture: no frame in the requested span (the source covers %.2f..%.2f s)\n", states.begin(), states.end());
     return app::kExitBadInput;
   }
   std::printf("velos-capture: wrote %s (%s, %dx%d, %llu frames at %g fps, sim %.2f..%.2f s, camera %s) in %.1f s, %.1f frames/s; %s\n",
               o.out.c_str(), format == "mp4" ? "H.264 MP4" : "PNG frames", o.width, o.height, static_cast<unsigned long long>(frames),
-              o.fps, plan.from.value_or(timeline.begin()), render::frame_time(plan, plan.from.value_or(timeline.begin()), frames - 1),
+              o.fps, plan.from.value_or(states.begin()), render::frame_time(plan, plan.from.value_or(states.begin()), frames - 1),
               o.camera.c_str(), wall, static_cast<double>(frames) / std::max(wall, 1e-9), renderer.context().renderer().c_str());
   return app::kExitOk;
 }

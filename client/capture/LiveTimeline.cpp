@@ -14,64 +14,106 @@ namespace fs = std::filesystem;
 
 namespace {
 
-render::ShipSample ship_sample(const ShipState& s, const SessionInfo* info) {
-  render::ShipSample out;
-  out.translation = Vec3(s.translation()[0], s.translation()[1], s.translation()[2]);
-  out.rotation = Vec3(s.rotation()[0], s.rotation()[1], s.rotation()[2]);
-  if (info) {
-    out.hs = info->hs();
-    out.tp = info->tp();
-    out.heading = info->heading();
-  }
-  return out;
+ViewOptions capture_view() {
+  ViewOptions v;
+  v.reliable_frames = true;
+  v.ship_history = 256;
+  return v;
+}
+
+/// "X0 Y0 to X1 Y1 on deck D", as the session host writes a blocked area's event.
+std::optional<render::BlockedArea> parse_area(const std::string& detail) {
+  double x0, y0, x1, y1;
+  unsigned deck;
+  if (std::sscanf(detail.c_str(), "%lf %lf to %lf %lf on deck %u", &x0, &y0, &x1, &y1, &deck) != 5) return std::nullopt;
+  return render::BlockedArea{static_cast<std::uint16_t>(deck), Vec2(std::min(x0, x1), std::min(y0, y1)), Vec2(std::max(x0, x1), std::max(y0, y1))};
 }
 
 }  // namespace
 
 LiveTimeline::LiveTimeline(transport::Participant& participant, const std::string& name, std::chrono::milliseconds join_timeout,
                            const std::optional<fs::path>& scene_override)
-    : client_(participant, ViewOptions{true}) {
-  // What arrives while joining is kept until the scene (from the SessionInfo) is known: the first
-  // frames of a session that starts as soon as this reader matched come then.
-  std::vector<WholeFrame> early_frames;
-  std::vector<Event> early_events;
-  client_.view().on_frame = [&](const WholeFrame& f) { early_frames.push_back(f); };
+    : client_(participant, capture_view()) {
+  // What arrives before the scene (from the SessionInfo) is known is kept: the first frames of a
+  // session that starts as soon as this reader matched come then.
+  client_.view().on_frame = [this](const WholeFrame& f) { on_frame(f); };
   client_.view().on_ship = [this](const ShipState& s) { on_ship(s); };
-  client_.view().on_event = [&](const Event& e) { early_events.push_back(e); };
+  client_.view().on_event = [this](const Event& e) { on_event(e); };
   if (!client_.join(name, Role::ROLE_OBSERVER, join_timeout))
     throw std::runtime_error("no session answered the join within " + std::to_string(static_cast<double>(join_timeout.count()) / 1000.0) +
                              " s (domain, partition, transport?)" + (client_.failure().empty() ? "" : ": " + client_.failure()));
-  const SessionInfo& info = *client_.view().session();
-  fs::path file;
-  if (scene_override) file = scene::scene_file(*scene_override);
-  else if (!info.scene_file().empty() && fs::exists(info.scene_file())) file = info.scene_file();
-  else
-    throw std::runtime_error("the session's scene " + info.scene() + " (" + info.scene_file() +
-                             ") is not on this host: give --scene");
-  scene_ = scene::load_scene(file, info.scene_case());
-  timeline_ = std::make_unique<render::Timeline>(scene_);
-  // The wire does not say who belongs to which population: the run's start is deterministic, so
-  // it is made here from the scene and seed, as the server made it (the colours of a recording's
-  // capture come the same way).
+  const SessionInfo info = *client_.view().session();
+  poller_ = std::thread([this] { poll_loop(); });
   try {
-    const scene::World world = scene::build_world(scene_, nullptr, true);
-    timeline_->set_groups(render::group_indices(scene_, scene::make_run(scene_, world, info.seed()).group_names));
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "warning: the populations of %s could not be made (%s): one colour for all\n", scene_.name.c_str(), e.what());
+    fs::path file;
+    if (scene_override) file = scene::scene_file(*scene_override);
+    else if (!info.scene_file().empty() && fs::exists(info.scene_file())) file = info.scene_file();
+    else throw std::runtime_error("the session's scene " + info.scene() + " (" + info.scene_file() + ") is not on this host: give --scene");
+    scene_ = scene::load_scene(file, info.scene_case());
+    auto timeline = std::make_unique<render::Timeline>(scene_);
+    // The wire does not say who belongs to which population: a run's start is deterministic, so
+    // it is made here from the scene and seed as the server made it (so are a recording's).
+    try {
+      const scene::World world = scene::build_world(scene_, nullptr, true);
+      timeline->set_groups(render::group_indices(scene_, scene::make_run(scene_, world, info.seed()).group_names));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "warning: the populations of %s could not be made (%s): one colour for all\n", scene_.name.c_str(), e.what());
+    }
+    for (const auto& p : info.participants())
+      if (p.avatar() >= 0) timeline->name(0.0, static_cast<std::uint32_t>(p.avatar()), p.name());
+    std::lock_guard lock(mutex_);
+    timeline_ = std::move(timeline);
+    auto frames = std::move(early_frames_);
+    auto events = std::move(early_events_);
+    for (const auto& e : events) on_event(e);
+    for (const auto& f : frames) on_frame(f);
+  } catch (...) {
+    {
+      std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    poller_.join();
+    throw;
   }
-  for (const auto& p : info.participants())
-    if (p.avatar() >= 0) timeline_->name(0.0, static_cast<std::uint32_t>(p.avatar()), p.name());
-  for (const auto& e : early_events) on_event(e);
-  for (const auto& f : early_frames) on_frame(f);
-  client_.view().on_frame = [this](const WholeFrame& f) { on_frame(f); };
-  client_.view().on_event = [this](const Event& e) { on_event(e); };
 }
 
+LiveTimeline::~LiveTimeline() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  if (poller_.joinable()) poller_.join();
+}
+
+void LiveTimeline::poll_loop() {
+  for (;;) {
+    {
+      std::lock_guard lock(mutex_);
+      if (stop_) return;
+    }
+    // The callbacks below take the lock themselves, one sample at a time.
+    const bool any = client_.wait_and_poll(std::chrono::milliseconds(50));
+    std::lock_guard lock(mutex_);
+    if (any) last_news_ = std::chrono::steady_clock::now();
+    if (client_.view().finished() && !finished_) {
+      finished_ = true;
+    }
+    news_.notify_all();
+  }
+}
+
+// The callbacks run on the thread that polls (before it starts, on the constructor's) and take
+// the lock; the constructor holds it too while it hands the early samples over, so it is recursive.
 void LiveTimeline::on_frame(const WholeFrame& f) {
+  std::lock_guard lock(mutex_);
+  if (!timeline_) {
+    early_frames_.push_back(f);
+    return;
+  }
   if (f.sim_time + 1e-9 < last_sim_time_) offset_ += last_sim_time_ + scene_.dt;  // a reset
   last_sim_time_ = f.sim_time;
   render::Sample s;
-  s.t = timeline_t(f.sim_time);
+  s.t = offset_ + f.sim_time;
   s.agents.reserve(f.agents.size());
   for (const AgentState& a : f.agents)
     s.agents.push_back({a.id(), a.deck(), a.x(), a.y(), a.vx(), a.vy(), a.status(), (a.flags() & transport::agent_flag::kAvatar) != 0});
@@ -81,15 +123,23 @@ void LiveTimeline::on_frame(const WholeFrame& f) {
 }
 
 void LiveTimeline::on_ship(const ShipState& s) {
-  const auto& info = client_.view().session();
-  ships_[s.tick()] = ship_sample(s, info ? &*info : nullptr);
-  while (ships_.size() > 512) ships_.erase(ships_.begin());
-  settle(false);
+  std::lock_guard lock(mutex_);
+  render::ShipSample out;
+  out.translation = Vec3(s.translation()[0], s.translation()[1], s.translation()[2]);
+  out.rotation = Vec3(s.rotation()[0], s.rotation()[1], s.rotation()[2]);
+  if (const auto& info = client_.view().session()) {
+    out.hs = info->hs();
+    out.tp = info->tp();
+    out.heading = info->heading();
+  }
+  ships_[s.tick()] = out;
+  while (ships_.size() > 4096) ships_.erase(ships_.begin());
+  if (timeline_) settle(false);
 }
 
 void LiveTimeline::settle(bool all) {
-  // The ship's state of a tick is written just after its frame; it is best effort, so a frame
-  // waits for it a few frames at most, then takes the nearest state received.
+  // The ship's state of a tick is written just after its frame, best effort: a frame waits for it
+  // a few frames at most, then takes the nearest state received.
   while (!pending_.empty()) {
     const std::uint64_t tick = pending_ticks_.front();
     auto it = ships_.find(tick);
@@ -106,19 +156,19 @@ void LiveTimeline::settle(bool all) {
 }
 
 void LiveTimeline::on_event(const Event& e) {
-  const double t = timeline_t(e.sim_time());
+  std::lock_guard lock(mutex_);
+  if (!timeline_) {
+    early_events_.push_back(e);
+    return;
+  }
+  const double t = offset_ + e.sim_time();
   switch (e.kind()) {
     case EventKind::EVENT_MII_STARTED: timeline_->mii(t); break;
     case EventKind::EVENT_DOOR_OPENED: timeline_->door(t, e.subject(), true); break;
     case EventKind::EVENT_DOOR_CLOSED: timeline_->door(t, e.subject(), false); break;
-    case EventKind::EVENT_AREA_BLOCKED: {
-      double x0, y0, x1, y1;
-      unsigned deck;
-      if (std::sscanf(e.detail().c_str(), "%lf %lf to %lf %lf on deck %u", &x0, &y0, &x1, &y1, &deck) == 5)
-        timeline_->block(t, {static_cast<std::uint16_t>(deck), Vec2(std::min(x0, x1), std::min(y0, y1)), Vec2(std::max(x0, x1), std::max(y0, y1))},
-                         e.subject(), true);
+    case EventKind::EVENT_AREA_BLOCKED:
+      if (auto a = parse_area(e.detail())) timeline_->block(t, *a, e.subject(), true);
       break;
-    }
     case EventKind::EVENT_AREA_UNBLOCKED: timeline_->block(t, {}, e.subject(), false); break;
     case EventKind::EVENT_JOINED:
       if (e.agent() >= 0) timeline_->name(t, static_cast<std::uint32_t>(e.agent()), e.detail());
@@ -133,23 +183,38 @@ void LiveTimeline::on_event(const Event& e) {
 }
 
 bool LiveTimeline::wait_for(double t, std::chrono::milliseconds idle) {
-  auto last_news = std::chrono::steady_clock::now();
+  std::unique_lock lock(mutex_);
   for (;;) {
-    if (!timeline_->empty() && timeline_->end() >= t - 1e-9) return true;
-    if (finished_ || client_.view().finished()) {
-      // Whatever is still in flight on the reliable topic comes within a moment.
-      const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
-      while (std::chrono::steady_clock::now() < until) client_.wait_and_poll(std::chrono::milliseconds(50));
+    if (covers(t)) return true;
+    if (finished_) {
+      // What is still in flight on the reliable topic comes within a moment.
+      lock.unlock();
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+      lock.lock();
       settle(true);
-      finished_ = true;
-      return !timeline_->empty() && timeline_->end() >= t - 1e-9;
+      return covers(t);
     }
-    if (client_.wait_and_poll(std::chrono::milliseconds(100))) last_news = std::chrono::steady_clock::now();
-    else if (std::chrono::steady_clock::now() - last_news > idle) {
+    if (std::chrono::steady_clock::now() - last_news_ > idle) {
       settle(true);
-      return !timeline_->empty() && timeline_->end() >= t - 1e-9;
+      return covers(t);
     }
+    news_.wait_for(lock, std::chrono::milliseconds(100));
   }
+}
+
+render::ViewState LiveTimeline::at(double t) const {
+  std::lock_guard lock(mutex_);
+  return timeline_->at(t);
+}
+
+double LiveTimeline::begin() const {
+  std::lock_guard lock(mutex_);
+  return timeline_->begin();
+}
+
+double LiveTimeline::end() const {
+  std::lock_guard lock(mutex_);
+  return timeline_->end();
 }
 
 }  // namespace velos::client

@@ -1,5 +1,7 @@
 #include "client/session/SessionView.hpp"
 
+#include <algorithm>
+
 #include "idl/transport/Topics.hpp"
 
 namespace velos::client {
@@ -9,7 +11,9 @@ SessionView::SessionView(transport::Participant& participant, ViewOptions option
       frame_reader_(participant, options.reliable_frames ? transport::kAgentsReliableTopic : transport::kAgentsTopic,
                     options.reliable_frames ? transport::kRecorderQos : transport::kStreamQos),
       event_reader_(participant, transport::kEventsTopic, transport::kEventsQos),
-      ship_reader_(participant, transport::kShipTopic, transport::kStreamQos) {}
+      ship_reader_(participant, transport::kShipTopic,
+                   transport::TopicQos{transport::Reliability::BestEffort, transport::Durability::Volatile, false,
+                                       std::max(1, options.ship_history)}) {}
 
 bool SessionView::poll() {
   bool any = false;

@@ -15,6 +15,8 @@ namespace velos::client {
 
 struct ViewOptions {
   bool reliable_frames{false};  ///< read velos/agents/reliable (every tick, for recorders) instead of velos/agents
+  /// Ship states kept between polls (best effort: a reader that polls seldom keeps the newest this many).
+  int ship_history{1};
 };
 
 class SessionView {

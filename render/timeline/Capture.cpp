@@ -10,20 +10,24 @@ std::uint64_t frame_count(const FramePlan& p, double begin, double end) {
   return static_cast<std::uint64_t>(std::floor((end - begin) * p.fps / p.speed + 1e-6)) + 1;
 }
 
-std::uint64_t capture(Renderer& renderer, const DeckModel& model, const Timeline& timeline, Camera& camera, const FramePlan& plan,
+StateSource states_of(const Timeline& timeline) {
+  return {[&timeline](double t) { return timeline.at(t); }, [&timeline] { return timeline.begin(); }, [&timeline] { return timeline.end(); }};
+}
+
+std::uint64_t capture(Renderer& renderer, const DeckModel& model, const StateSource& source, Camera& camera, const FramePlan& plan,
                       FrameSink& sink, const CaptureHooks& hooks) {
   const bool live = static_cast<bool>(hooks.wait_for);
   if (live && !hooks.wait_for(plan.from.value_or(-std::numeric_limits<double>::infinity()))) return 0;
-  const double begin = plan.from.value_or(timeline.begin());
-  const double last = plan.to.value_or(live ? std::numeric_limits<double>::infinity() : timeline.end());
+  const double begin = plan.from.value_or(source.begin());
+  const double last = plan.to.value_or(live ? std::numeric_limits<double>::infinity() : source.end());
   const std::uint64_t total = live && !plan.to ? 0 : frame_count(plan, begin, last);
   const double aspect = static_cast<double>(renderer.width()) / renderer.height();
   std::uint64_t k = 0;
   for (;; ++k) {
     const double t = frame_time(plan, begin, k);
     if (t > last + 1e-9) break;
-    if (live ? !hooks.wait_for(t) : t > timeline.end() + 1e-9) break;
-    const ViewState state = timeline.at(t);
+    if (live ? !hooks.wait_for(t) : t > source.end() + 1e-9) break;
+    const ViewState state = source.at(t);
     sink.write(renderer.render(state, camera.pose(model, state, aspect)));
     if (hooks.progress) hooks.progress(k + 1, total, t);
   }

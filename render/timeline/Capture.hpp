@@ -35,9 +35,17 @@ struct CaptureHooks {
   std::function<void(std::uint64_t done, std::uint64_t total, double t)> progress;
 };
 
-/// Renders the planned frames of `timeline` into `sink`; returns the frames written. For a live
-/// timeline (hooks.wait_for set) the end is where the source ends or `plan.to`.
-std::uint64_t capture(Renderer& renderer, const DeckModel& model, const Timeline& timeline, Camera& camera, const FramePlan& plan,
+/// What a capture reads its states from: a timeline, or a live one behind a lock.
+struct StateSource {
+  std::function<ViewState(double t)> at;
+  std::function<double()> begin, end;
+};
+/// The states of a timeline (kept by reference).
+StateSource states_of(const Timeline& timeline);
+
+/// Renders the planned frames of `source` into `sink`; returns the frames written. For a live
+/// source (hooks.wait_for set) the end is where the source ends or `plan.to`.
+std::uint64_t capture(Renderer& renderer, const DeckModel& model, const StateSource& source, Camera& camera, const FramePlan& plan,
                       FrameSink& sink, const CaptureHooks& hooks = {});
 
 }  // namespace velos::render

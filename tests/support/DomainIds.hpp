@@ -19,5 +19,6 @@ inline constexpr std::uint32_t kDiscoverySession = 112;
 inline constexpr std::uint32_t kFlood = 113;
 inline constexpr std::uint32_t kPartitions = 114;
 inline constexpr std::uint32_t kImpersonation = 115;
+inline constexpr std::uint32_t kLiveCapture = 116;
 inline constexpr std::uint32_t kSessionBench = 190;
 }  // namespace velos::test::domain
