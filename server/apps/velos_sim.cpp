@@ -51,6 +51,10 @@ int main(int argc, char** argv) {
                                                   "methods; or for a live session recorded by velos-server --record.");
   report->add_option("input", report_dir, "Batch folder, or a session recording (SQLite)")->required()->check(CLI::ExistingPath);
   report->add_option("--out", report_out, "For a recording: the folder to write (default: RECORDING without .sqlite, + -report)");
+  server::ReportOptions report_options;
+  bool no_pictures = false, no_video = false;
+  report->add_flag("--no-pictures", no_pictures, "No rendered pictures or videos (they run each case's first run again)");
+  report->add_flag("--no-video", no_video, "Pictures, but no video of each case's run");
 
   return app::cli_main(app, argc, argv, [&]() -> int {
     if (run->parsed()) return server::run_once(ro);
@@ -83,8 +87,12 @@ int main(int argc, char** argv) {
     if (std::filesystem::is_regular_file(report_dir)) {
       std::filesystem::path out = report_out;
       if (out.empty()) out = std::filesystem::path(report_dir).replace_extension("").string() + "-report";
-      return server::write_recording_report(report_dir, out);
+      report_options.pictures = !no_pictures;
+      report_options.video = !no_video;
+      return server::write_recording_report(report_dir, out, report_options);
     }
-    return server::write_report(report_dir);
+    report_options.pictures = !no_pictures;
+    report_options.video = !no_video;
+    return server::write_report(report_dir, report_options);
   });
 }

@@ -4,11 +4,16 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
+
+#include "common/math/Random.hpp"
+#include "server/report/ReportPictures.hpp"
+#include "server/sim/RunCommand.hpp"
 
 namespace velos::server {
 
@@ -67,7 +72,7 @@ void plot(const fs::path& dir, const std::string& name, const std::string& scrip
 
 }  // namespace
 
-int write_report(const fs::path& dir) {
+int write_report(const fs::path& dir, const ReportOptions& options) {
   const nlohmann::json batch = read_json(dir / "batch.json");
   if (batch.contains("shard")) throw std::runtime_error(dir.string() + " is one shard of a batch: merge the shards (velos-sim merge) and report on the merge");
   const nlohmann::json summary = read_json(dir / "summary.json");
@@ -125,7 +130,34 @@ int write_report(const fs::path& dir) {
     maps.push_back(c);
   }
 
-  // The HTML report, self-contained: the SVGs inline.
+  // Pictures of one run per case: the batch's first (the same people in every case), run again
+  // from the scene the batch names; or the session's recording.
+  std::map<std::string, CasePictures> pictures;
+  std::string pictures_note;
+  if (options.pictures) {
+    const std::string recording = batch.value("session_recording", std::string());
+    const std::string scene_file = batch.value("scene_file", std::string());
+    if (recording.empty() && scene_file.empty()) pictures_note = "This batch does not name its scene file (made before VELOS kept it): no pictures.";
+    for (const auto& c : cases) {
+      if (!pictures_note.empty()) break;
+      fs::path source = recording;
+      if (recording.empty()) {
+        RunOptions ro;
+        ro.scene = scene_file;
+        ro.case_name = c == "base" ? "" : c;
+        ro.seed = derive_seed(batch["base_seed"].get<std::uint64_t>(), 0);
+        ro.seed_given = true;
+        for (const auto& o : batch.value("overrides", nlohmann::json::array())) ro.overrides.push_back(o.get<std::string>());
+        ro.out = out / "runs" / c;
+        if (run_once(ro) != 0) throw std::runtime_error("the run of case " + c + " for its pictures failed");
+        source = ro.out / "trajectories.sqlite";
+      }
+      pictures[c] = draw_case_pictures(source, dir / c, out, c, options.video);
+      std::printf("velos-sim report: pictures of case %s in %s\n", c.c_str(), out.c_str());
+    }
+  }
+
+  // The HTML report, self-contained but for the pictures and videos beside it: the SVGs inline.
   std::ostringstream h;
   h << "<!doctype html><html><head><meta charset='utf-8'><title>VELOS report: " << esc(batch["scene"].get<std::string>())
     << "</title><style>body{font-family:sans-serif;max-width:1000px;margin:2em auto;color:#222}table{border-collapse:collapse}"
@@ -209,6 +241,28 @@ int write_report(const fs::path& dir) {
     h << "<figure>" << (start == std::string::npos ? svg : svg.substr(start)) << "<figcaption>" << esc(caption)
       << " (report/" << name << ".png)</figcaption></figure>";
   };
+  if (!pictures.empty() || !pictures_note.empty()) {
+    h << "<h2>Pictures</h2>";
+    if (!pictures_note.empty()) h << "<p>" << esc(pictures_note) << "</p>";
+    if (!pictures.empty())
+      h << "<p>One run of each case (the batch's first: the same people and the same start in the sea record in every case), "
+           "rendered off-screen (velos-capture's renderer; colours: docs/capture.md).</p>";
+    for (const auto& [c, pic] : pictures) {
+      char cap[256];
+      std::snprintf(cap, sizeof cap, "Case %s at its peak density: %.2f persons/m2 in %s at t = %.1f s", c.c_str(), pic.peak_density,
+                    pic.peak_area.c_str(), pic.peak_t);
+      h << "<h3>Case " << esc(c) << "</h3><figure><img style='max-width:100%' src='report/" << pic.still << "'><figcaption>" << esc(cap)
+        << " (report/" << pic.still << ")</figcaption></figure>";
+      if (!pic.heat_map.empty())
+        h << "<figure><img style='max-width:100%' src='report/" << pic.heat_map << "'><figcaption>Case " << esc(c)
+          << ": where people lost time to the ship's motion (cells) and where the MIIs happened (rings), per run over the batch, "
+             "on the deck's plan (bow up, port to the left) (report/"
+          << pic.heat_map << ")</figcaption></figure>";
+      if (!pic.video.empty())
+        h << "<figure><video controls preload='metadata' style='max-width:100%' src='report/" << pic.video << "'></video><figcaption>Case "
+          << esc(c) << ": the run as a video (<a href='report/" << pic.video << "'>report/" << pic.video << "</a>)</figcaption></figure>";
+    }
+  }
   h << "<h2>Figures</h2>";
   figure("arrival_curves", "Average cumulative arrival curves of the cases");
   figure("total_time_histogram", "Total travel time per run");

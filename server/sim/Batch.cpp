@@ -37,11 +37,14 @@ void write_json(const fs::path& p, const nlohmann::ordered_json& j) {
   if (!f) throw std::runtime_error("cannot write " + p.string());
 }
 
-nlohmann::ordered_json batch_json(const std::string& scene, const std::vector<std::string>& cases, std::uint32_t runs,
-                                  std::uint64_t base_seed) {
+/// `scene_file` and `overrides` let the report run one run of a case again for its pictures.
+nlohmann::ordered_json batch_json(const std::string& scene, const std::string& scene_file, const nlohmann::json& overrides,
+                                  const std::vector<std::string>& cases, std::uint32_t runs, std::uint64_t base_seed) {
   nlohmann::ordered_json j;
   j["velos_batch"] = 1;
   j["scene"] = scene;
+  j["scene_file"] = scene_file;
+  j["overrides"] = overrides;
   j["cases"] = cases;
   j["runs_per_case"] = runs;
   j["base_seed"] = base_seed;
@@ -147,7 +150,7 @@ int run_batch(const BatchOptions& o) {
   const double run_wall = std::chrono::duration<double>(Clock::now() - t0).count();
 
   fs::create_directories(o.out);
-  auto meta = batch_json(base.name, cases, o.runs, base_seed);
+  auto meta = batch_json(base.name, fs::absolute(base.file).string(), o.overrides, cases, o.runs, base_seed);
   const bool sharded = o.shards > 1;
   if (sharded) meta["shard"] = std::to_string(o.shard).append("/").append(std::to_string(o.shards));
   write_json(o.out / "batch.json", meta);
@@ -216,8 +219,9 @@ int merge_batches(const std::vector<fs::path>& shards, const fs::path& out) {
     for (auto& [run, rec] : runs) ordered.emplace_back(run, std::move(rec));
     write_raw_records(out / "raw" / name, ordered);
   }
-  nlohmann::ordered_json meta = batch_json(first["scene"].get<std::string>(), cases, first["runs_per_case"].get<std::uint32_t>(),
-                                           first["base_seed"].get<std::uint64_t>());
+  nlohmann::ordered_json meta = batch_json(first["scene"].get<std::string>(), first.value("scene_file", std::string()),
+                                           first.value("overrides", nlohmann::json::array()), cases,
+                                           first["runs_per_case"].get<std::uint32_t>(), first["base_seed"].get<std::uint64_t>());
   write_json(out / "batch.json", meta);
   if (fs::exists(shards.front() / "imo_simplified.json"))
     fs::copy_file(shards.front() / "imo_simplified.json", out / "imo_simplified.json", fs::copy_options::overwrite_existing);

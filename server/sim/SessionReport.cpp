@@ -17,7 +17,7 @@ namespace velos::server {
 
 namespace fs = std::filesystem;
 
-int write_recording_report(const fs::path& recording, const fs::path& out) {
+int write_recording_report(const fs::path& recording, const fs::path& out, const ReportOptions& options) {
   const SessionReader rec(recording);
   const auto host = host_of_recording(rec);
   std::optional<analysis::RunObserver> observer;
@@ -53,7 +53,7 @@ int write_recording_report(const fs::path& recording, const fs::path& out) {
   print_case_summaries(out, {host->scene().case_name});
   std::printf("velos-sim report: the session recorded in %s (%zu participants at the end, %llu ticks) as a batch of one run in %s\n",
               recording.c_str(), host->participants().size(), static_cast<unsigned long long>(host->sim().tick()), out.c_str());
-  return write_report(out);
+  return write_report(out, options);
 }
 
 }  // namespace velos::server
