@@ -3,6 +3,7 @@
 # it depends on the core only and never touches DDS.
 add_library(velos_render STATIC)
 target_sources(velos_render PRIVATE
+  gl/BodyMesh.cpp
   gl/OffscreenContext.cpp
   gl/Renderer.cpp
   output/Image.cpp

@@ -85,3 +85,13 @@ velos_test(test_render integration SOURCES integration/render/TestRenderPixels.c
 velos_test(test_timeline unit SOURCES unit/render/TestTimeline.cpp LIBS velos_timeline)
 velos_test(test_capture integration TIMEOUT 300 SOURCES integration/TestCapture.cpp LIBS velos_render SQLite::SQLite3)
 add_dependencies(test_capture velos-sim velos-server velos-capture)
+
+# velos-render-bench: frames per second of the renderer and of the whole capture at 1280x720;
+# figures in docs/performance.md. Run by hand; CI only checks that it runs.
+add_executable(velos-render-bench bench/BenchCapture.cpp)
+target_link_libraries(velos-render-bench PRIVATE velos_render benchmark::benchmark)
+target_compile_definitions(velos-render-bench PRIVATE VELOS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+velos_warnings(velos-render-bench)
+add_test(NAME integration.render_bench.runs
+         COMMAND velos-render-bench --benchmark_min_time=0.01 --benchmark_filter=BM_RenderPicture/1000$)
+set_tests_properties(integration.render_bench.runs PROPERTIES LABELS integration TIMEOUT 60)

@@ -1,6 +1,7 @@
 #include "render/gl/Renderer.hpp"
 
 #include <cmath>
+#include <malloc.h>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -8,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include "render/gl/BodyMesh.hpp"
 #include "render/gl/Gl.hpp"
 #include "render/scene/Palette.hpp"
 
@@ -77,54 +79,6 @@ struct Instance {
   float scale[3];
   float colour[3];
 };
-
-/// A person: a capsule of the body's radius to shoulder height and a head above it, standing on
-/// z = 0, about 1.75 m tall (scaled per instance). Few facets: 10,000 of them are drawn a frame.
-std::vector<Vertex> body_mesh(double radius, double height) {
-  std::vector<Vertex> v;
-  const int seg = 8;
-  auto ring = [&](double z, double r, int k) {
-    const double a = 2 * M_PI * k / seg;
-    return Vec3(r * std::cos(a), r * std::sin(a), z);
-  };
-  auto push = [&](const Vec3& p, const Vec3& n) {
-    v.push_back({{float(p.x()), float(p.y()), float(p.z())}, {float(n.x()), float(n.y()), float(n.z())}, {1, 1, 1}});
-  };
-  // A sphere-capped solid of revolution given by (z, r) profile points, smooth-shaded.
-  auto revolve = [&](const std::vector<std::pair<double, double>>& profile, const Vec3& centre_for_normals, bool spherical) {
-    for (std::size_t i = 0; i + 1 < profile.size(); ++i)
-      for (int k = 0; k < seg; ++k) {
-        const Vec3 a = ring(profile[i].first, profile[i].second, k), b = ring(profile[i].first, profile[i].second, k + 1);
-        const Vec3 c = ring(profile[i + 1].first, profile[i + 1].second, k + 1), d = ring(profile[i + 1].first, profile[i + 1].second, k);
-        auto normal = [&](const Vec3& p) {
-          if (spherical) return Vec3((p - centre_for_normals).normalized());
-          Vec3 n(p.x(), p.y(), 0.0);
-          if (p.z() < centre_for_normals.z()) n.z() = -(centre_for_normals.z() - p.z());
-          return Vec3(n.normalized());
-        };
-        for (const Vec3* p : {&a, &b, &c, &a, &c, &d}) push(*p, normal(*p));
-      }
-  };
-  const double shoulders = height - 0.30;
-  std::vector<std::pair<double, double>> trunk;
-  for (int i = 0; i <= 3; ++i) {  // the lower cap, from the floor up
-    const double a = -M_PI / 2 + (M_PI / 2) * i / 3;
-    trunk.emplace_back(radius + radius * std::sin(a), std::max(radius * std::cos(a), 0.02));
-  }
-  for (int i = 0; i <= 3; ++i) {  // the upper cap, to the shoulders
-    const double a = (M_PI / 2) * i / 3;
-    trunk.emplace_back(shoulders - radius + radius * std::sin(a), std::max(radius * std::cos(a), 0.02));
-  }
-  revolve(trunk, Vec3(0, 0, radius), false);
-  const double head_r = 0.12, head_z = height - head_r;
-  std::vector<std::pair<double, double>> head;
-  for (int i = 0; i <= 4; ++i) {
-    const double a = -M_PI / 2 + M_PI * i / 4;
-    head.emplace_back(head_z + head_r * std::sin(a), std::max(head_r * std::cos(a), 0.01));
-  }
-  revolve(head, Vec3(0, 0, head_z), true);
-  return v;
-}
 
 /// The unit box [0,1]^3, flat-shaded: doors and blocked areas scale it.
 std::vector<Vertex> unit_box() {
@@ -202,21 +156,30 @@ palette::Colour lit(const palette::Colour& c, const Vec3& normal) {
 
 struct Renderer::Gl {
   GLuint program{0}, vao_static{0}, vbo_ship{0}, vao_sea{0}, vbo_sea{0};
-  GLuint vao_bodies{0}, vbo_body{0}, vbo_body_instances{0};
+  /// Bodies in two levels of detail sharing one instance buffer: near (a follow camera) and far.
+  struct Lod {
+    GLuint vao{0}, vbo{0}, ebo{0};
+    GLsizei indices{0};
+  } near_body, far_body;
+  GLuint vbo_body_instances{0};
   GLuint vao_boxes{0}, vbo_box{0}, vbo_box_instances{0};
   GLint u_view_proj{-1}, u_model{-1}, u_instanced{-1}, u_light{-1};
-  GLsizei ship_count{0}, sea_count{0}, body_count{0}, box_count{0};
+  GLsizei ship_count{0}, sea_count{0}, box_count{0};
   std::vector<Instance> bodies, boxes;
 
   ~Gl() {
     glDeleteBuffers(1, &vbo_ship);
     glDeleteBuffers(1, &vbo_sea);
-    glDeleteBuffers(1, &vbo_body);
+    for (Lod* l : {&near_body, &far_body}) {
+      glDeleteBuffers(1, &l->vbo);
+      glDeleteBuffers(1, &l->ebo);
+      glDeleteVertexArrays(1, &l->vao);
+    }
     glDeleteBuffers(1, &vbo_body_instances);
     glDeleteBuffers(1, &vbo_box);
     glDeleteBuffers(1, &vbo_box_instances);
-    GLuint vaos[] = {vao_static, vao_sea, vao_bodies, vao_boxes};
-    glDeleteVertexArrays(4, vaos);
+    GLuint vaos[] = {vao_static, vao_sea, vao_boxes};
+    glDeleteVertexArrays(3, vaos);
     glDeleteProgram(program);
   }
 };
@@ -250,8 +213,26 @@ GLuint upload(const std::vector<Vertex>& v) {
 
 }  // namespace
 
+namespace {
+
+/// llvmpipe allocates and frees its vertex and bin buffers of a crowd's size every frame, and so
+/// do we a frame's picture: glibc serves blocks that large with mmap and returns them at free,
+/// so every frame paid for its pages again (a fifth of a 10,000-body frame was page faults; how
+/// much depended on which sizes had been freed before, as glibc's threshold adapts). Keep them
+/// on the heap instead. Process-wide, set once; it only changes where memory comes from.
+void keep_frame_buffers_on_the_heap() {
+  static const bool done = [] {
+    mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+    mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
+    return true;
+  }();
+  (void)done;
+}
+
+}  // namespace
+
 Renderer::Renderer(const DeckModel& model, int width, int height)
-    : context_(width, height), model_(model), gl_(std::make_unique<Gl>()), hud_text_(std::max(12, height / 36)),
+    : context_((keep_frame_buffers_on_the_heap(), width), height), model_(model), gl_(std::make_unique<Gl>()), hud_text_(std::max(12, height / 36)),
       label_text_(std::max(11, height / 48)) {
   Gl& g = *gl_;
   const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader), fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
@@ -291,8 +272,23 @@ Renderer::Renderer(const DeckModel& model, int width, int height)
     instance_layout();
     count = static_cast<GLsizei>(mesh.size());
   };
-  instanced(g.vao_bodies, g.vbo_body, g.vbo_body_instances, g.body_count, body_mesh(model.body_radius, model.body_height));
   instanced(g.vao_boxes, g.vbo_box, g.vbo_box_instances, g.box_count, unit_box());
+  glGenBuffers(1, &g.vbo_body_instances);
+  auto lod = [&](Gl::Lod& l, const IndexedMesh& mesh) {
+    glGenVertexArrays(1, &l.vao);
+    glBindVertexArray(l.vao);
+    l.vbo = upload(mesh.vertices);
+    vertex_layout();
+    glGenBuffers(1, &l.ebo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, l.ebo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)), mesh.indices.data(),
+                 GL_STATIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo_body_instances);
+    instance_layout();
+    l.indices = static_cast<GLsizei>(mesh.indices.size());
+  };
+  lod(g.near_body, body_mesh(model.body_radius, model.body_height, 12, 3));
+  lod(g.far_body, body_mesh(model.body_radius, model.body_height, 6, 1));
   glBindVertexArray(0);
 
   glViewport(0, 0, width, height);
@@ -301,6 +297,13 @@ Renderer::Renderer(const DeckModel& model, int width, int height)
 }
 
 Renderer::~Renderer() = default;
+
+double Renderer::body_pixels(const CameraPose& pose) const {
+  if (pose.orthographic) return model_.body_radius * 2 * height() / (2 * pose.half_height);
+  // The nearest the camera gets to the decks' middle, as a stand-in for the typical body.
+  const double d = std::max((pose.eye - model_.bounds.center()).norm() - model_.bounds.diagonal().norm() / 4, 1.0);
+  return model_.body_height * height() / (2 * d * std::tan(pose.fov_deg * M_PI / 360.0));
+}
 
 void Renderer::draw(const ViewState& state, const CameraPose& pose) {
   Gl& g = *gl_;
@@ -363,10 +366,15 @@ void Renderer::draw(const ViewState& state, const CameraPose& pose) {
     g.bodies[i] = {{float(b.at.x()), float(b.at.y()), float(model_.floor_z(b.deck, b.at))}, {1.0f, 1.0f, h}, {c[0], c[1], c[2]}};
   }
   if (!g.bodies.empty()) {
-    glBindVertexArray(g.vao_bodies);
+    const Gl::Lod& l = body_pixels(pose) >= kNearBodyPixels ? g.near_body : g.far_body;
+    glBindVertexArray(l.vao);
     glBindBuffer(GL_ARRAY_BUFFER, g.vbo_body_instances);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.bodies.size() * sizeof(Instance)), g.bodies.data(), GL_STREAM_DRAW);
-    glDrawArraysInstanced(GL_TRIANGLES, 0, g.body_count, static_cast<GLsizei>(g.bodies.size()));
+    // Bodies are closed and wound outward: their back faces never show, and llvmpipe drops culled
+    // triangles before binning, where a crowd's cost is.
+    glEnable(GL_CULL_FACE);
+    glDrawElementsInstanced(GL_TRIANGLES, l.indices, GL_UNSIGNED_INT, nullptr, static_cast<GLsizei>(g.bodies.size()));
+    glDisable(GL_CULL_FACE);
   }
   glBindVertexArray(0);
 }

@@ -49,6 +49,10 @@ class Renderer {
  private:
   struct Gl;
   void overlay(Image& image, const ViewState& state);
+  /// About how tall a body appears, pixels: below kNearBodyPixels the coarse body is drawn, whose
+  /// facets are smaller than a pixel or two at that size.
+  [[nodiscard]] double body_pixels(const CameraPose& pose) const;
+  static constexpr double kNearBodyPixels = 60.0;
 
   OffscreenContext context_;
   const DeckModel& model_;
