@@ -82,7 +82,7 @@ set_tests_properties(integration.session_bench.runs PROPERTIES LABELS integratio
 # The renderer through a real OSMesa context: pixels, golden images (tests/data/render/golden).
 velos_test(test_render integration SOURCES integration/render/TestRenderPixels.cpp integration/render/TestGoldenImages.cpp
   LIBS velos_render)
-velos_test(test_timeline unit SOURCES unit/render/TestTimeline.cpp LIBS velos_timeline)
+velos_test(test_timeline unit SOURCES unit/render/TestTimeline.cpp unit/render/TestDeckModel.cpp LIBS velos_timeline)
 velos_test(test_capture integration TIMEOUT 300 SOURCES integration/TestCapture.cpp LIBS velos_render SQLite::SQLite3)
 add_dependencies(test_capture velos-sim velos-server velos-capture)
 

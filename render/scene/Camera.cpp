@@ -113,7 +113,9 @@ CameraPose Camera::pose(const DeckModel& model, const ViewState& state, double a
       }
       // At its eyes (just in front of its own body), facing where it walks: what its participant
       // sees, the ship's deck steady and the horizon tilting.
-      const Vec2 dir(std::cos(who->heading), std::sin(who->heading));
+      // A person standing still faces where it last walked, not east.
+      if (who->speed > 0.05 || !follow_heading_) follow_heading_ = who->heading;
+      const Vec2 dir(std::cos(*follow_heading_), std::sin(*follow_heading_));
       const double floor = model.floor_z(who->deck, who->at);
       p.ship_fixed = true;
       p.fov_deg = 70.0;

@@ -37,6 +37,7 @@ class Camera {
   std::optional<std::uint16_t> deck_;
   scene::CameraSpec declared_;
   std::optional<CameraPose> last_follow_;
+  std::optional<double> follow_heading_;  ///< rad: kept while the person stands still
 };
 
 }  // namespace velos::render

@@ -22,7 +22,8 @@ struct Body {
   std::uint32_t id{0};
   std::uint16_t deck{0};
   Vec2 at{Vec2::Zero()};       ///< m, ship frame
-  double heading{0.0};         ///< rad from +x towards +y: where it faces (its last velocity)
+  double heading{0.0};         ///< rad from +x towards +y: where it faces (its velocity)
+  double speed{0.0};           ///< m/s
   BodyLook look{BodyLook::Moving};
   std::uint16_t group{0};      ///< index of its population or group (its colour)
 };

@@ -124,6 +124,7 @@ ViewState Timeline::at(double t) const {
     }
     body.at = Vec2(x, y);
     const double speed = std::hypot(vx, vy);
+    body.speed = speed;
     if (speed > 0.05) body.heading = std::atan2(vy, vx);
     else if (b) body.heading = std::atan2(b->y - a.y, b->x - a.x);
     body.look = look_of(now);

@@ -60,6 +60,11 @@ populations:
 ship_motion:
   source: none
 
+# Cameras for pictures and videos (velos-capture --camera NAME; docs/capture.md).
+cameras:
+  port-corridor: {position: [-19.5, 4.4, 14.2], target: [-6.0, 4.4, 13.6], fov_deg: 70, frame: ship}   # down the corridor from A, at eye height
+  starboard-bow: {position: [35.0, -32.0, 30.0], target: [-4.0, 0.0, 12.5], fov_deg: 40, frame: world}  # from outside the ship
+
 cases:
   still: {}
   inclination:

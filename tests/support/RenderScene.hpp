@@ -61,6 +61,7 @@ inline render::ViewState render_state() {
               body(2, 10, -2, render::BodyLook::Interrupted, 0), body(3, 17, 3, render::BodyLook::Arrived, 1),
               body(4, 3, -3, render::BodyLook::Avatar, 0)};
   s.bodies[4].heading = 0.3;
+  s.bodies[4].speed = 1.0;
   s.labels = {{4, "ana"}};
   s.doors_open = {false};
   s.hud = {"render-test / still", 0.0, 0.0, 0.0, 1, 4, 1};

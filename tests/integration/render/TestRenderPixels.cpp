@@ -217,6 +217,12 @@ TEST_F(RenderPixels, FollowCameraIsAtTheAvatarsEyes) {
   EXPECT_NEAR(std::atan2(look.y(), look.x()), 0.3, 1e-9) << "facing its heading";
   Camera by_id("follow:4", scene_);
   EXPECT_NEAR((by_id.pose(model_, s, 16.0 / 9).eye - p.eye).norm(), 0.0, 1e-9);
+  // Standing still, it keeps facing where it walked.
+  ViewState still = s;
+  still.bodies[4].speed = 0.0;
+  still.bodies[4].heading = 0.0;
+  const Vec2 kept = (c.pose(model_, still, 16.0 / 9).target - p.eye).head<2>().normalized();
+  EXPECT_NEAR(std::atan2(kept.y(), kept.x()), 0.3, 1e-9);
 }
 
 }  // namespace
