@@ -67,15 +67,16 @@ CameraPose Camera::pose(const DeckModel& model, const ViewState& state, double a
       return p;
     }
     case Kind::Top: {
-      // A plan of one deck as drawn on a general arrangement: ship-fixed, bow up the picture.
-      double z = b.max().z();
-      if (deck_) z = model.deck_z.at(*deck_) + 2.0;
+      // A plan as drawn on a general arrangement: ship-fixed, bow up the picture. `top` sees
+      // every deck from above; `top:DECK` is cut just above the heads on that deck, so the decks
+      // above it (behind the camera) are not drawn and its walls show in section.
       p.ship_fixed = true;
       p.orthographic = true;
       const double half_x = b.sizes().x() / 2 * 1.06, half_y = b.sizes().y() / 2 * 1.06;
       p.half_height = std::max(half_x, half_y / aspect);
-      p.target = Vec3(centre.x(), centre.y(), z - 10.0);
-      p.eye = Vec3(centre.x(), centre.y(), z + 50.0);
+      const double eye_z = deck_ ? model.deck_z.at(*deck_) + model.body_height + 0.2 : b.max().z() + 50.0;
+      p.target = Vec3(centre.x(), centre.y(), eye_z - 60.0);
+      p.eye = Vec3(centre.x(), centre.y(), eye_z);
       p.up = Vec3::UnitX();
       return p;
     }
