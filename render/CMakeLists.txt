@@ -18,7 +18,7 @@ velos_warnings(velos_render)
 # velos_timeline: the timelines of the files VELOS writes (a run, a session recording), for
 # velos-capture and the report. Reads the recording through the server's reader.
 add_library(velos_timeline STATIC)
-target_sources(velos_timeline PRIVATE timeline/Capture.cpp timeline/SourceFiles.cpp timeline/Timeline.cpp)
+target_sources(velos_timeline PRIVATE timeline/Capture.cpp timeline/SessionEvents.cpp timeline/SourceFiles.cpp timeline/Timeline.cpp)
 target_include_directories(velos_timeline PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(velos_timeline PUBLIC velos_render PRIVATE velos_session SQLite::SQLite3 nlohmann_json::nlohmann_json)
+target_link_libraries(velos_timeline PUBLIC velos_render velos_idl PRIVATE velos_session SQLite::SQLite3 nlohmann_json::nlohmann_json)
 velos_warnings(velos_timeline)

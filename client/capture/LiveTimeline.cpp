@@ -6,6 +6,7 @@
 #include "common/scene/ScenarioRun.hpp"
 #include "common/scene/SceneLoader.hpp"
 #include "idl/transport/AgentCodes.hpp"
+#include "render/timeline/SessionEvents.hpp"
 #include "render/timeline/SourceFiles.hpp"
 
 namespace velos::client {
@@ -19,14 +20,6 @@ ViewOptions capture_view() {
   v.reliable_frames = true;
   v.ship_history = 256;
   return v;
-}
-
-/// "X0 Y0 to X1 Y1 on deck D", as the session host writes a blocked area's event.
-std::optional<render::BlockedArea> parse_area(const std::string& detail) {
-  double x0, y0, x1, y1;
-  unsigned deck;
-  if (std::sscanf(detail.c_str(), "%lf %lf to %lf %lf on deck %u", &x0, &y0, &x1, &y1, &deck) != 5) return std::nullopt;
-  return render::BlockedArea{static_cast<std::uint16_t>(deck), Vec2(std::min(x0, x1), std::min(y0, y1)), Vec2(std::max(x0, x1), std::max(y0, y1))};
 }
 
 }  // namespace
@@ -161,25 +154,9 @@ void LiveTimeline::on_event(const Event& e) {
     early_events_.push_back(e);
     return;
   }
-  const double t = offset_ + e.sim_time();
-  switch (e.kind()) {
-    case EventKind::EVENT_MII_STARTED: timeline_->mii(t); break;
-    case EventKind::EVENT_DOOR_OPENED: timeline_->door(t, e.subject(), true); break;
-    case EventKind::EVENT_DOOR_CLOSED: timeline_->door(t, e.subject(), false); break;
-    case EventKind::EVENT_AREA_BLOCKED:
-      if (auto a = parse_area(e.detail())) timeline_->block(t, *a, e.subject(), true);
-      break;
-    case EventKind::EVENT_AREA_UNBLOCKED: timeline_->block(t, {}, e.subject(), false); break;
-    case EventKind::EVENT_JOINED:
-      if (e.agent() >= 0) timeline_->name(t, static_cast<std::uint32_t>(e.agent()), e.detail());
-      break;
-    case EventKind::EVENT_LEFT:
-      if (e.agent() >= 0) timeline_->unname(t, static_cast<std::uint32_t>(e.agent()));
-      break;
-    case EventKind::EVENT_RESET: timeline_->reset(offset_ + last_sim_time_ + scene_.dt); break;
-    case EventKind::EVENT_FINISHED: finished_ = true; break;
-    default: break;
-  }
+  if (e.kind() == EventKind::EVENT_RESET) timeline_->reset(offset_ + last_sim_time_ + scene_.dt);
+  else if (e.kind() == EventKind::EVENT_FINISHED) finished_ = true;
+  else apply_event(*timeline_, e, offset_ + e.sim_time());
 }
 
 bool LiveTimeline::wait_for(double t, std::chrono::milliseconds idle) {

@@ -398,8 +398,10 @@ void read_cameras(const YamlReader& r, const YAML::Node& n, Scene& s) {
     CameraSpec c;
     c.name = kv.first.as<std::string>();
     const std::string what = "camera " + c.name;
-    if (c.name == "overview" || c.name == "top" || c.name == "ship" || c.name.rfind("follow", 0) == 0)
-      r.fail(kv.first, "camera name '" + c.name + "' is a built-in camera's", "another name than overview, top, ship or follow...");
+    if (c.name == "overview" || c.name == "top" || c.name.rfind("top:", 0) == 0 || c.name == "ship" || c.name.rfind("follow", 0) == 0)
+      r.fail(kv.first, "camera name '" + c.name + "' is a built-in camera's", "another name than overview, top, top:..., ship or follow...");
+    for (const auto& other : s.cameras)
+      if (other.name == c.name) r.fail(kv.first, "camera " + c.name + " given twice", "unique camera names");
     r.expect_map(kv.second, {"position", "target", "fov_deg", "frame"}, what);
     c.position = r.point3(r.child(kv.second, "position", true), what + " position");
     c.target = r.point3(r.child(kv.second, "target", true), what + " target");

@@ -9,6 +9,7 @@
 
 #include "common/scene/SceneLoader.hpp"
 #include "idl/transport/AgentCodes.hpp"
+#include "render/timeline/SessionEvents.hpp"
 #include "server/recorder/SessionRecording.hpp"
 #include "server/session/RecordedRun.hpp"
 
@@ -159,18 +160,6 @@ LoadedSource load_run(const fs::path& file, const std::optional<fs::path>& scene
   return out;
 }
 
-/// "X0 Y0 to X1 Y1 on deck D", as the session host writes a blocked area's event.
-std::optional<BlockedArea> parse_area(const std::string& detail) {
-  BlockedArea a;
-  double x0, y0, x1, y1;
-  unsigned deck;
-  if (std::sscanf(detail.c_str(), "%lf %lf to %lf %lf on deck %u", &x0, &y0, &x1, &y1, &deck) != 5) return std::nullopt;
-  a.min = Vec2(std::min(x0, x1), std::min(y0, y1));
-  a.max = Vec2(std::max(x0, x1), std::max(y0, y1));
-  a.deck = static_cast<std::uint16_t>(deck);
-  return a;
-}
-
 LoadedSource load_recording(const fs::path& file, const std::optional<fs::path>& scene_override) {
   const server::SessionReader rec(file);
   LoadedSource out;
@@ -228,23 +217,7 @@ LoadedSource load_recording(const fs::path& file, const std::optional<fs::path>&
       tl.reset(t_of(run, 0.0));
       continue;
     }
-    const double t = t_of(run, e.sim_time());
-    switch (e.kind()) {
-      case EventKind::EVENT_MII_STARTED: tl.mii(t); break;
-      case EventKind::EVENT_DOOR_OPENED: tl.door(t, e.subject(), true); break;
-      case EventKind::EVENT_DOOR_CLOSED: tl.door(t, e.subject(), false); break;
-      case EventKind::EVENT_AREA_BLOCKED:
-        if (auto a = parse_area(e.detail())) tl.block(t, *a, e.subject(), true);
-        break;
-      case EventKind::EVENT_AREA_UNBLOCKED: tl.block(t, {}, e.subject(), false); break;
-      case EventKind::EVENT_JOINED:
-        if (e.agent() >= 0) tl.name(t, static_cast<std::uint32_t>(e.agent()), e.detail());
-        break;
-      case EventKind::EVENT_LEFT:
-        if (e.agent() >= 0) tl.unname(t, static_cast<std::uint32_t>(e.agent()));
-        break;
-      default: break;
-    }
+    apply_event(tl, e, t_of(run, e.sim_time()));
   }
   return out;
 }

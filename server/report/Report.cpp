@@ -134,6 +134,11 @@ int write_report(const fs::path& dir, const ReportOptions& options) {
   // from the scene the batch names; or the session's recording.
   std::map<std::string, CasePictures> pictures;
   std::string pictures_note;
+  // Pictures of an earlier report of this folder go: a report shows only what it made.
+  for (const auto& e : fs::directory_iterator(out)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("still_", 0) == 0 || n.rfind("heat_", 0) == 0 || n.rfind("run_", 0) == 0) fs::remove(e.path());
+  }
   if (options.pictures) {
     const std::string recording = batch.value("session_recording", std::string());
     const std::string scene_file = batch.value("scene_file", std::string());

@@ -1,8 +1,13 @@
 // velos-sim batch, merge and report as a user runs them, on the shipped RO-RO Deck 5 scene.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -36,9 +41,80 @@ void expect_same_results(const fs::path& a, const fs::path& b) {
     EXPECT_EQ(slurp(e.path()), slurp(b / rel)) << rel;
     ++n;
   }
-  for (const auto& e : fs::recursive_directory_iterator(b))
-    if (e.is_regular_file() && compared(e.path())) EXPECT_TRUE(fs::exists(a / fs::relative(e.path(), b))) << e.path();
+  for (const auto& e : fs::recursive_directory_iterator(b)) {
+    if (e.is_regular_file() && compared(e.path())) {
+      EXPECT_TRUE(fs::exists(a / fs::relative(e.path(), b))) << e.path();
+    }
+  }
   EXPECT_GT(n, 20u);
+}
+
+// A PNG's width and height from its IHDR chunk; nothing if `p` is not a PNG.
+std::optional<std::pair<std::uint32_t, std::uint32_t>> png_size(const fs::path& p) {
+  const std::string b = slurp(p);
+  if (b.size() < 24 || b.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 || b.compare(12, 4, "IHDR") != 0) return std::nullopt;
+  auto be32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(b[at + k]);
+    return v;
+  };
+  return std::pair{be32(16), be32(20)};
+}
+
+// The tag of the element of `html` whose src is `src` ("" if none is).
+std::string element_with_src(const std::string& html, const std::string& src) {
+  auto at = html.find("src='" + src + "'");
+  if (at == std::string::npos) at = html.find("src=\"" + src + "\"");
+  if (at == std::string::npos) return "";
+  const auto open = html.rfind('<', at);
+  if (open == std::string::npos) return "";
+  return html.substr(open + 1, html.find_first_of(" \t\n>", open) - open - 1);
+}
+
+// True if a deck,x_m,y_m,value map of a case has a cell whose value is above 0.
+bool has_cell_above_zero(const fs::path& csv) {
+  std::ifstream f(csv);
+  std::string line;
+  std::getline(f, line);
+  while (std::getline(f, line))
+    if (std::stod(line.substr(line.rfind(',') + 1)) > 0) return true;
+  return false;
+}
+
+// Every file under `dir` whose name ends with `ext`.
+std::vector<fs::path> files_ending(const fs::path& dir, const std::string& ext) {
+  std::vector<fs::path> found;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file() && e.path().extension() == ext) found.push_back(e.path());
+  return found;
+}
+
+// The last sample time of a run, read with the sqlite3 program.
+double last_sample_t(const fs::path& db, const fs::path& work) {
+  const auto r = run_process({"/usr/bin/sqlite3", db.string(), "SELECT max(t) FROM samples"}, work, 30s);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return r.exit_code == 0 && !r.out.empty() ? std::stod(r.out) : -1.0;
+}
+
+// ffprobe's csv of `entries` of a video's first stream; nb_read_frames decodes every frame.
+std::string probe_video(const fs::path& mp4, const fs::path& work, const std::string& entries = "codec_name,width,height,nb_read_frames") {
+  std::vector<std::string> argv{"/usr/bin/ffprobe", "-v", "error", "-select_streams", "v:0"};
+  if (entries.find("nb_read_frames") != std::string::npos) argv.emplace_back("-count_frames");
+  argv.insert(argv.end(), {"-show_entries", "stream=" + entries, "-of", "csv=p=0", mp4.string()});
+  const auto r = run_process(argv, work, 60s);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return r.out.substr(0, r.out.find_last_not_of("\r\n") + 1);
+}
+
+// The total travel time of run 0 in a case's total_times.csv.
+double first_run_total_time(const fs::path& csv) {
+  std::ifstream f(csv);
+  std::string line;
+  std::getline(f, line);
+  while (std::getline(f, line))
+    if (line.rfind("0,", 0) == 0) return std::stod(line.substr(2));
+  ADD_FAILURE() << "no run 0 in " << csv;
+  return -1.0;
 }
 
 }  // namespace
@@ -83,7 +159,75 @@ TEST(VelosSimBatch, ShardsMergedEqualTheWholeBatch) {
   EXPECT_NE(html.find("<svg"), std::string::npos);
   for (const char* f : {"arrival_curves.png", "arrival_curves.svg", "total_time_histogram.png", "density.svg", "mii_over_time.png"})
     EXPECT_TRUE(fs::exists(dir / "full" / "report" / f)) << f;
+
+  // Each case's first run, run again into report/runs: its plan at the peak density, a heat map
+  // where people lost time, and the whole run as a video at 25 frames/s.
+  const fs::path pictures = dir / "full" / "report";
+  for (const std::string c : {"still", "inclination", "tipping"}) {
+    SCOPED_TRACE(c);
+    EXPECT_EQ(png_size(pictures / ("still_" + c + ".png")), (std::pair<std::uint32_t, std::uint32_t>{1280, 720}));
+    EXPECT_EQ(element_with_src(html, "report/still_" + c + ".png"), "img");
+    EXPECT_EQ(element_with_src(html, "report/run_" + c + ".mp4"), "video");
+    const bool lost = has_cell_above_zero(dir / "full" / c / "loss_map.csv") || has_cell_above_zero(dir / "full" / c / "mii_map.csv");
+    EXPECT_EQ(fs::exists(pictures / ("heat_" + c + ".png")), lost);
+    if (lost) {
+      EXPECT_TRUE(png_size(pictures / ("heat_" + c + ".png")).has_value());
+      EXPECT_EQ(element_with_src(html, "report/heat_" + c + ".png"), "img");
+    }
+
+    const fs::path run = pictures / "runs" / c;
+    nlohmann::json again;
+    std::ifstream(run / "summary.json") >> again;
+    EXPECT_NEAR(again["total_travel_time_s"].get<double>(), first_run_total_time(dir / "full" / c / "total_times.csv"), 1e-5)
+        << "the pictures are of the batch's first run";
+    const double last_t = last_sample_t(run / "trajectories.sqlite", dir);
+    ASSERT_GT(last_t, 20.0);
+    const long frames = static_cast<long>(std::floor(last_t * 25 + 1e-6)) + 1;
+    EXPECT_EQ(probe_video(pictures / ("run_" + c + ".mp4"), dir), "h264,960,540," + std::to_string(frames));
+    EXPECT_EQ(probe_video(pictures / ("run_" + c + ".mp4"), dir, "r_frame_rate"), "25/1") << "played at the run's own pace";
+  }
+  EXPECT_TRUE(fs::exists(pictures / "heat_tipping.png"));
+  EXPECT_FALSE(fs::exists(pictures / "heat_still.png")) << "nobody loses time in still water";
+
   EXPECT_NE(sim({"report", (dir / "s1").string()}).exit_code, 0) << "a shard alone is not a batch to report on";
+}
+
+// --no-pictures leaves out the rendered pictures and videos, --no-video only the videos; the
+// plots are drawn either way.
+TEST(VelosSimBatch, ReportWithoutPicturesOrWithoutVideo) {
+  const auto dir = velos::test::fresh_dir("report-flags");
+  auto sim = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), VELOS_SIM);
+    return run_process(args, dir, 120s);
+  };
+  const fs::path batch = dir / "batch", pictures = batch / "report";
+  auto r = sim({"batch", VELOS_SCENE, "--runs", "1", "--cases", "still,tipping", "--out", batch.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+
+  r = sim({"report", batch.string(), "--no-pictures"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(pictures / "arrival_curves.png"));
+  EXPECT_TRUE(files_ending(batch, ".mp4").empty());
+  for (const std::string c : {"still", "tipping"}) {
+    EXPECT_FALSE(fs::exists(pictures / ("still_" + c + ".png"))) << c;
+    EXPECT_FALSE(fs::exists(pictures / ("heat_" + c + ".png"))) << c;
+  }
+  EXPECT_FALSE(fs::exists(pictures / "runs")) << "no run is needed without pictures";
+  std::string html = slurp(batch / "report.html");
+  EXPECT_EQ(html.find("report/still_"), std::string::npos);
+  EXPECT_EQ(html.find("<video"), std::string::npos);
+
+  r = sim({"report", batch.string(), "--no-video"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(files_ending(batch, ".mp4").empty());
+  html = slurp(batch / "report.html");
+  EXPECT_EQ(html.find("<video"), std::string::npos);
+  for (const std::string c : {"still", "tipping"}) {
+    EXPECT_EQ(png_size(pictures / ("still_" + c + ".png")), (std::pair<std::uint32_t, std::uint32_t>{1280, 720})) << c;
+    EXPECT_EQ(element_with_src(html, "report/still_" + c + ".png"), "img") << c;
+  }
+  EXPECT_TRUE(png_size(pictures / "heat_tipping.png").has_value());
+  EXPECT_FALSE(fs::exists(pictures / "heat_still.png"));
 }
 
 // A scene whose point is off the walkable deck, or whose target cannot be reached, is refused with

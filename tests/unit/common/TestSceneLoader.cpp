@@ -128,3 +128,140 @@ TEST(SceneLoader, MissingFileAndBrokenYaml) {
   const auto e = load_error("yaml", "velos_scene: 1\nname: [unclosed\n");
   EXPECT_GT(e.line(), 0);
 }
+
+namespace {
+
+// kValid with `lines` as the scene's cameras: "cameras:" on line 3, the first camera on line 4.
+std::string with_cameras(const std::string& lines) { return replaced(kValid, "name: box\n", "name: box\ncameras:\n" + lines); }
+
+constexpr const char* kGoodCamera = "  corner: {position: [0, 0, 3], target: [20, 10, 0]}\n";
+
+bool says(const InputError& e, const std::string& text) { return std::string(e.what()).find(text) != std::string::npos; }
+
+}  // namespace
+
+TEST(SceneLoader, CamerasAreReadInOrderWithTheirValuesAndDefaults) {
+  const auto s = load_scene(write_scene("cameras", with_cameras("  bridge: {position: [10, 5, 8], target: [12, 5, 0], fov_deg: 70, frame: ship}\n"
+                                                                "  corner: {position: [0, 0, 3], target: [20, 10, 0]}\n"
+                                                                "  dock: {position: [1, 2, 3], target: [4, 5, 6], frame: world}\n")));
+  ASSERT_EQ(s.cameras.size(), 3u);
+  const auto& bridge = s.cameras[0];
+  EXPECT_EQ(bridge.name, "bridge");
+  EXPECT_EQ(bridge.position, velos::Vec3(10, 5, 8));
+  EXPECT_EQ(bridge.target, velos::Vec3(12, 5, 0));
+  EXPECT_DOUBLE_EQ(bridge.fov_deg, 70.0);
+  EXPECT_TRUE(bridge.ship_fixed);
+  EXPECT_EQ(bridge.where.line, 4);
+
+  const auto& corner = s.cameras[1];
+  EXPECT_EQ(corner.name, "corner");
+  EXPECT_EQ(corner.position, velos::Vec3(0, 0, 3));
+  EXPECT_EQ(corner.target, velos::Vec3(20, 10, 0));
+  EXPECT_DOUBLE_EQ(corner.fov_deg, 50.0);
+  EXPECT_FALSE(corner.ship_fixed) << "world-fixed by default";
+  EXPECT_EQ(corner.where.line, 5);
+
+  EXPECT_EQ(s.cameras[2].name, "dock");
+  EXPECT_FALSE(s.cameras[2].ship_fixed);
+  EXPECT_EQ(s.cameras[2].where.line, 6);
+}
+
+TEST(SceneLoader, ASceneWithoutCamerasHasNone) {
+  EXPECT_TRUE(load_scene(write_scene("no-cameras", kValid)).cameras.empty());
+}
+
+TEST(SceneLoader, CameraFieldOfViewBoundsAreAccepted) {
+  const auto s = load_scene(write_scene("camera-fov-bounds", with_cameras("  narrow: {position: [0, 0, 3], target: [1, 0, 0], fov_deg: 5}\n"
+                                                                          "  wide: {position: [0, 0, 3], target: [1, 0, 0], fov_deg: 150}\n")));
+  ASSERT_EQ(s.cameras.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.cameras[0].fov_deg, 5.0);
+  EXPECT_DOUBLE_EQ(s.cameras[1].fov_deg, 150.0);
+}
+
+TEST(SceneLoader, CameraNamedLikeABuiltInCameraIsRefusedAtItsName) {
+  for (const char* name : {"overview", "top", "top:bridge", "ship", "follow", "follow-3", "followers"}) {
+    SCOPED_TRACE(name);
+    const auto e = load_error("camera-builtin", with_cameras(std::string(kGoodCamera) + "  " + name +
+                                                             ": {position: [0, 0, 3], target: [1, 0, 0]}\n"));
+    EXPECT_EQ(fs::path(e.file()).filename(), "scene.yaml");
+    EXPECT_EQ(e.line(), 5);
+    EXPECT_EQ(e.column(), 3);
+    EXPECT_TRUE(says(e, "camera name '" + std::string(name) + "' is a built-in camera's")) << e.what();
+  }
+  // Only the exact names, and top: and follow as prefixes, are the built-in cameras'.
+  const auto s = load_scene(write_scene("camera-near-builtin", with_cameras("  topside: {position: [0, 0, 3], target: [1, 0, 0]}\n"
+                                                                            "  my-follow: {position: [0, 0, 3], target: [1, 0, 0]}\n")));
+  EXPECT_EQ(s.cameras.size(), 2u);
+}
+
+TEST(SceneLoader, CameraGivenTwiceIsRefusedAtTheSecond) {
+  const auto e = load_error("camera-twice", with_cameras(std::string(kGoodCamera) + "  a: {position: [0, 0, 3], target: [1, 0, 0]}\n"
+                                                                                  "  a: {position: [0, 0, 4], target: [1, 0, 0]}\n"));
+  EXPECT_EQ(e.line(), 6);
+  EXPECT_TRUE(says(e, "camera a given twice")) << e.what();
+}
+
+TEST(SceneLoader, UnknownCameraKeyIsRefusedAtTheKey) {
+  const auto e = load_error("camera-key", with_cameras(std::string(kGoodCamera) + "  c: {position: [0, 0, 3], target: [1, 0, 0], zoom: 2}\n"));
+  EXPECT_EQ(e.line(), 5);
+  EXPECT_EQ(e.column(), 47);
+  EXPECT_TRUE(says(e, "unknown key 'zoom' in camera c")) << e.what();
+}
+
+TEST(SceneLoader, UnknownCameraFrameIsRefusedAtItsValue) {
+  const auto e = load_error("camera-frame", with_cameras(std::string(kGoodCamera) +
+                                                         "  c:\n"
+                                                         "    position: [0, 0, 3]\n"
+                                                         "    target: [1, 0, 0]\n"
+                                                         "    frame: body\n"));
+  EXPECT_EQ(e.line(), 8);
+  EXPECT_EQ(e.column(), 12);
+  EXPECT_TRUE(says(e, "unknown frame 'body'")) << e.what();
+  EXPECT_TRUE(says(e, "world or ship")) << e.what();
+}
+
+TEST(SceneLoader, CameraLookingAtItsOwnPositionIsRefused) {
+  const auto e = load_error("camera-target", with_cameras(std::string(kGoodCamera) + "  c: {position: [2, 3, 4], target: [2, 3, 4]}\n"));
+  EXPECT_EQ(e.line(), 5);
+  EXPECT_TRUE(says(e, "camera c looks at its own position")) << e.what();
+}
+
+TEST(SceneLoader, CameraFieldOfViewOutOfRangeIsRefusedAtItsValue) {
+  for (const char* fov : {"4.9", "150.5", "0", "-50"}) {
+    SCOPED_TRACE(fov);
+    const auto e = load_error("camera-fov", with_cameras(std::string(kGoodCamera) +
+                                                         "  c:\n"
+                                                         "    position: [0, 0, 3]\n"
+                                                         "    target: [1, 0, 0]\n"
+                                                         "    fov_deg: " + fov + "\n"));
+    EXPECT_EQ(e.line(), 8);
+    EXPECT_EQ(e.column(), 14);
+    EXPECT_TRUE(says(e, "camera c fov_deg is " + std::string(fov) + ", out of range")) << e.what();
+    EXPECT_TRUE(says(e, "[5, 150]")) << e.what();
+  }
+}
+
+TEST(SceneLoader, CamerasThatAreNotAMappingAreRefused) {
+  const auto e = load_error("camera-list", replaced(kValid, "name: box\n", "name: box\ncameras: [overview, top]\n"));
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_TRUE(says(e, "cameras is not a mapping")) << e.what();
+}
+
+TEST(SceneLoader, WallHeightIsReadAndDefaultsTo2_5) {
+  EXPECT_DOUBLE_EQ(load_scene(write_scene("wall-default", kValid)).geometry.wall_height, 2.5);
+  for (const double h : {0.1, 3.2, 20.0}) {
+    const auto s = load_scene(write_scene("wall-height", replaced(kValid, "geometry:\n", "geometry:\n  wall_height: " + std::to_string(h) + "\n")));
+    EXPECT_DOUBLE_EQ(s.geometry.wall_height, h);
+  }
+}
+
+TEST(SceneLoader, WallHeightOutOfRangeIsRefusedAtItsLine) {
+  for (const char* h : {"0.05", "0", "20.5", "-1"}) {
+    SCOPED_TRACE(h);
+    const auto e = load_error("wall-range", replaced(kValid, "geometry:\n", std::string("geometry:\n  wall_height: ") + h + "\n"));
+    EXPECT_EQ(e.line(), 5);
+    EXPECT_EQ(e.column(), 16);
+    EXPECT_TRUE(says(e, "geometry.wall_height is " + std::string(h) + ", out of range")) << e.what();
+    EXPECT_TRUE(says(e, "[0.1, 20]")) << e.what();
+  }
+}
