@@ -143,6 +143,11 @@ TEST_F(Capture, LiveSessionAndItsRecordingMakeTheSameVideo) {
   ASSERT_EQ(off.exit_code, 0) << off.err;
 
   const Probe a = ffprobe(live, dir_), b = ffprobe(replayed, dir_);
+  const double end = last_sample_time(rec, "SELECT max(t) FROM frames;");
+  EXPECT_EQ(b.codec, "h264");
+  EXPECT_EQ(b.width, 320);
+  EXPECT_EQ(b.height, 180);
+  EXPECT_EQ(b.frames, static_cast<long>(std::floor(end * 10 + 1e-6)) + 1) << "the recording's frames end at " << end << " s";
   EXPECT_EQ(a.frames, b.frames);
   EXPECT_GT(a.frames, 500) << "the whole 55 s walk at 10 fps";
   const auto fa = decode(live, 320, 180, dir_), fb = decode(replayed, 320, 180, dir_);
