@@ -76,6 +76,8 @@ LiveTimeline::~LiveTimeline() {
     stop_ = true;
   }
   if (poller_.joinable()) poller_.join();
+  // A capture that ends before the session (--to) says so, rather than waiting to time out.
+  if (!finished_) client_.leave();
 }
 
 void LiveTimeline::poll_loop() {
