@@ -62,6 +62,55 @@ void add_stair(std::vector<Vertex>& out, const nav::Stair& s, double z_lower, do
            palette::kStair);
 }
 
+/// Triangles of a simple polygon by ear clipping (either winding), as indices into `p`.
+std::vector<std::array<std::size_t, 3>> triangulate(const std::vector<Vec2>& p) {
+  std::vector<std::array<std::size_t, 3>> out;
+  std::vector<std::size_t> left(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) left[i] = i;
+  double area = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) area += p[i].x() * p[(i + 1) % p.size()].y() - p[(i + 1) % p.size()].x() * p[i].y();
+  const double sign = area >= 0 ? 1.0 : -1.0;
+  auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) { return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x(); };
+  for (std::size_t guard = 0; left.size() > 3 && guard < p.size() * p.size(); ++guard) {
+    bool clipped = false;
+    for (std::size_t k = 0; k < left.size(); ++k) {
+      const std::size_t a = left[(k + left.size() - 1) % left.size()], b = left[k], c = left[(k + 1) % left.size()];
+      if (sign * cross(p[a], p[b], p[c]) <= 1e-12) continue;  // reflex or flat
+      bool empty = true;
+      for (std::size_t q : left) {
+        if (q == a || q == b || q == c) continue;
+        if (sign * cross(p[a], p[b], p[q]) >= 0 && sign * cross(p[b], p[c], p[q]) >= 0 && sign * cross(p[c], p[a], p[q]) >= 0) {
+          empty = false;
+          break;
+        }
+      }
+      if (!empty) continue;
+      out.push_back({a, b, c});
+      left.erase(left.begin() + static_cast<std::ptrdiff_t>(k));
+      clipped = true;
+      break;
+    }
+    if (!clipped) break;  // not a simple polygon: draw what was found
+  }
+  if (left.size() == 3) out.push_back({left[0], left[1], left[2]});
+  return out;
+}
+
+/// Exits and assembly stations tinted on their deck's floor, so a picture shows where people go.
+void add_areas(std::vector<Vertex>& out, const nav::Topology& topology, const std::map<std::uint16_t, double>& deck_z) {
+  for (const auto& a : topology.areas) {
+    if (a.kind != nav::AreaKind::Exit && a.kind != nav::AreaKind::AssemblyStation) continue;
+    if (a.polygon.size() < 3 || !deck_z.count(a.deck)) continue;
+    const double z = deck_z.at(a.deck) + 0.005;
+    const auto& colour = a.kind == nav::AreaKind::Exit ? palette::kExit : palette::kAssembly;
+    for (const auto& t : triangulate(a.polygon)) {
+      const Vec3 p0(a.polygon[t[0]].x(), a.polygon[t[0]].y(), z), p1(a.polygon[t[1]].x(), a.polygon[t[1]].y(), z),
+          p2(a.polygon[t[2]].x(), a.polygon[t[2]].y(), z);
+      add_triangle(out, p0, p1, p2, colour);
+    }
+  }
+}
+
 /// A box open at the top: the hull below the decks, down to under the waterline.
 void add_hull(std::vector<Vertex>& out, const Eigen::AlignedBox3d& decks, double top) {
   const double x0 = decks.min().x() - 0.5, x1 = decks.max().x() + 0.5;
@@ -123,6 +172,7 @@ DeckModel build_deck_model(const scene::Scene& scene) {
     }
   }
   for (const auto& s : m.stairs) add_stair(m.ship_triangles, s, m.deck_z.at(s.lower_deck), m.deck_z.at(s.upper_deck));
+  add_areas(m.ship_triangles, scene.topology, m.deck_z);
   add_hull(m.ship_triangles, m.bounds, lowest - 0.05);
   const double r = 20000.0;
   add_quad(m.sea_triangles, {-r, -r, 0}, {r, -r, 0}, {r, r, 0}, {-r, r, 0}, palette::kSea);

@@ -19,6 +19,8 @@ inline constexpr Colour kStair{0.70f, 0.58f, 0.40f};
 inline constexpr Colour kDoorClosed{0.55f, 0.12f, 0.10f};  // a solid leaf across the doorway
 inline constexpr Colour kDoorOpen{0.20f, 0.70f, 0.30f};    // a flat green sill
 inline constexpr Colour kBlocked{0.85f, 0.30f, 0.05f};     // a low orange barrier over the area
+inline constexpr Colour kAssembly{0.93f, 0.86f, 0.55f};    // the floor of an assembly station
+inline constexpr Colour kExit{0.60f, 0.78f, 0.95f};        // the floor of an exit area
 inline constexpr Colour kWaiting{0.55f, 0.55f, 0.55f};
 inline constexpr Colour kInterrupted{0.95f, 0.05f, 0.05f};
 inline constexpr Colour kArrived{0.80f, 0.92f, 0.80f};

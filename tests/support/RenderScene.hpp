@@ -28,6 +28,8 @@ topology:
   points:
     A: {deck: 1, at: [2, 0]}
     C: {deck: 1, at: [18, 0]}
+  areas:
+    - {name: muster, kind: assembly, deck: 1, polygon: [[16, -4], [19, -4], [19, 4], [17.5, 0], [16, 4]]}
   doors:
     - {name: d1, deck: 1, min: [14, -1], max: [14.3, 1], open: false}
 minds:

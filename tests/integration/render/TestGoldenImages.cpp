@@ -18,11 +18,13 @@ namespace fs = std::filesystem;
 namespace {
 
 // llvmpipe is deterministic for one Mesa build; another build may round edges differently.
-// Allowed: any channel off by up to 24 on 1% of the pixels (anti-aliased text and silhouette
-// edges), and a mean difference under 1 level.
+// Allowed: any channel off by up to 24 on 0.3% of the pixels (anti-aliased text and silhouette
+// edges), and a mean difference under half a level. That catches a change of the geometry, a
+// colour, a camera or the HUD (a tinted area of 0.6% of the picture fails it); where single
+// bodies are drawn is the pixel tests' job (a body 1 m away changes 0.04% of a 320x180 overview).
 constexpr int kChannelTolerance = 24;
-constexpr double kOffPixelsShare = 0.01;
-constexpr double kMeanTolerance = 1.0;
+constexpr double kOffPixelsShare = 0.003;
+constexpr double kMeanTolerance = 0.5;
 
 const fs::path kGolden = fs::path(VELOS_SOURCE_DIR) / "tests/data/render/golden";
 

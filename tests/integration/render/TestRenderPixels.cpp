@@ -38,7 +38,7 @@ std::string colour_name(Rgb px) {
       {"sky", palette::kSky}, {"sea", palette::kSea}, {"hull", palette::kHull}, {"floor", palette::kFloor},
       {"wall", palette::kWall}, {"door-closed", palette::kDoorClosed}, {"door-open", palette::kDoorOpen},
       {"blocked", palette::kBlocked}, {"waiting", palette::kWaiting}, {"interrupted", palette::kInterrupted},
-      {"arrived", palette::kArrived}, {"avatar", palette::kAvatar}, {"group0", palette::kGroups[0]}, {"group1", palette::kGroups[1]}};
+      {"arrived", palette::kArrived}, {"avatar", palette::kAvatar}, {"assembly", palette::kAssembly}, {"exit", palette::kExit}, {"group0", palette::kGroups[0]}, {"group1", palette::kGroups[1]}};
   std::string best;
   double best_err = 1e300;
   for (const auto& [name, c] : named)
@@ -120,6 +120,17 @@ TEST_F(RenderPixels, ClosedDoorDiffersFromOpen) {
   EXPECT_TRUE(near(open, rgb(lit(palette::kDoorOpen, kUp))));
   EXPECT_EQ(colour_name(closed), "door-closed");
   EXPECT_EQ(colour_name(open), "door-open");
+}
+
+TEST_F(RenderPixels, AssemblyStationIsTintedOnTheFloorNotBeyond) {
+  ViewState s = test::render_state();
+  s.bodies.clear();
+  const Image top = shot(s, "top");
+  EXPECT_TRUE(near(at(top, {16.5, -3.0, test::kRenderDeckZ}), rgb(lit(palette::kAssembly, kUp))));
+  EXPECT_TRUE(near(at(top, {18.85, 3.0, test::kRenderDeckZ}), rgb(lit(palette::kAssembly, kUp))));
+  // The polygon is not convex: its notch at the top (x 16..19, y 1..4 around x = 17.5) is floor.
+  EXPECT_TRUE(near(at(top, {17.5, 3.0, test::kRenderDeckZ}), rgb(lit(palette::kFloor, kUp))));
+  EXPECT_TRUE(near(at(top, {15.5, 0.0, test::kRenderDeckZ}), rgb(lit(palette::kFloor, kUp))));
 }
 
 TEST_F(RenderPixels, BlockedAreaIsDrawn) {
