@@ -114,7 +114,7 @@ Eigen::Matrix4d look_at(const Vec3& eye, const Vec3& target, const Vec3& up_hint
 
 Eigen::Matrix4d projection(const CameraPose& p, double aspect) {
   Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
-  const double near = 0.05, far = 30000.0;
+  const double near = 0.1, far = 30000.0;
   if (p.orthographic) {
     const double h = p.half_height, w = h * aspect;
     m(0, 0) = 1 / w;

@@ -101,7 +101,7 @@ void add_areas(std::vector<Vertex>& out, const nav::Topology& topology, const st
   for (const auto& a : topology.areas) {
     if (a.kind != nav::AreaKind::Exit && a.kind != nav::AreaKind::AssemblyStation) continue;
     if (a.polygon.size() < 3 || !deck_z.count(a.deck)) continue;
-    const double z = deck_z.at(a.deck) + 0.005;
+    const double z = deck_z.at(a.deck) + 0.03;  // clear of the floor in a 24-bit depth buffer at 150 m
     const auto& colour = a.kind == nav::AreaKind::Exit ? palette::kExit : palette::kAssembly;
     for (const auto& t : triangulate(a.polygon)) {
       const Vec3 p0(a.polygon[t[0]].x(), a.polygon[t[0]].y(), z), p1(a.polygon[t[1]].x(), a.polygon[t[1]].y(), z),
