@@ -1,6 +1,7 @@
 // velos-capture: pictures and videos of a run, a session recording or a live session, rendered
 // off-screen through OSMesa (docs/capture.md).
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -71,6 +72,11 @@ int run(const Options& o) {
     std::fprintf(stderr, "velos-capture: an MP4 needs an even --width and --height (yuv420p), not %dx%d\n", o.width, o.height);
     return app::kExitBadInput;
   }
+  for (const auto& [what, v] : {std::pair{"--from", o.from}, std::pair{"--to", o.to}})
+    if (v && !(std::abs(*v) <= 1e7)) {
+      std::fprintf(stderr, "velos-capture: %s %g is not a sim time (s, at most 1e7)\n", what, *v);
+      return app::kExitBadInput;
+    }
   if (o.from && o.to && *o.to < *o.from) {
     std::fprintf(stderr, "velos-capture: --to %.3f is before --from %.3f\n", *o.to, *o.from);
     return app::kExitBadInput;
@@ -95,7 +101,7 @@ int run(const Options& o) {
       file = render::load_source(o.source, scene_override);
     } catch (const scene::InputError&) {
       throw;
-    } catch (const std::runtime_error& e) {
+    } catch (const std::exception& e) {  // a damaged or foreign file
       std::fprintf(stderr, "velos-capture: error: %s\n", e.what());
       return app::kExitBadInput;
     }
@@ -112,15 +118,28 @@ int run(const Options& o) {
       throw scene::InputError("--camera", 0, 0, e.what(), "a camera of docs/capture.md");
     }
   }();
-  const render::DeckModel model = render::build_deck_model(sc);
-  render::Renderer renderer(model, o.width, o.height);
-  std::unique_ptr<render::FrameSink> sink = format == "mp4" ? render::open_mp4(o.out, o.width, o.height, o.fps) : render::open_png_sequence(o.out);
-
   render::FramePlan plan;
   plan.fps = o.fps;
   plan.speed = o.speed;
   plan.from = o.from;
   plan.to = o.to;
+  if (!live) {  // before anything is written: a span with no frame leaves --out as it was
+    std::uint64_t planned = 0;
+    try {
+      planned = render::frame_count(plan, plan.from.value_or(states.begin()), plan.to.value_or(states.end()));
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "velos-capture: %s\n", e.what());
+      return app::kExitBadInput;
+    }
+    if (planned == 0) {
+      std::fprintf(stderr, "velos-capture: no frame in the requested span (the source covers %.2f..%.2f s)\n", states.begin(), states.end());
+      return app::kExitBadInput;
+    }
+  }
+  const render::DeckModel model = render::build_deck_model(sc);
+  render::Renderer renderer(model, o.width, o.height);
+  std::unique_ptr<render::FrameSink> sink = format == "mp4" ? render::open_mp4(o.out, o.width, o.height, o.fps) : render::open_png_sequence(o.out);
+
   Progress progress;
   progress.quiet = o.quiet;
   render::CaptureHooks hooks;

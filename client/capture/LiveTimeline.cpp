@@ -105,7 +105,12 @@ void LiveTimeline::on_frame(const WholeFrame& f) {
     early_frames_.push_back(f);
     return;
   }
-  if (f.sim_time + 1e-9 < last_sim_time_) offset_ += last_sim_time_ + scene_.dt;  // a reset
+  if (f.sim_time + 1e-9 < last_sim_time_) {  // a reset: the next run follows one tick after it
+    settle(true);                              // what is pending is the old run's
+    offset_ += reset_at_.value_or(last_sim_time_) + scene_.dt;
+    frames_ran_ahead_ = !reset_at_;
+    reset_at_.reset();
+  }
   last_sim_time_ = f.sim_time;
   render::Sample s;
   s.t = offset_ + f.sim_time;
@@ -122,11 +127,21 @@ void LiveTimeline::on_ship(const ShipState& s) {
   render::ShipSample out;
   out.translation = Vec3(s.translation()[0], s.translation()[1], s.translation()[2]);
   out.rotation = Vec3(s.rotation()[0], s.rotation()[1], s.rotation()[2]);
+  // The sea state then: the session's (a state that came before the first SessionInfo takes the
+  // first SessionInfo's, in settle()).
   if (const auto& info = client_.view().session()) {
     out.hs = info->hs();
     out.tp = info->tp();
     out.heading = info->heading();
+  } else {
+    out.hs = -1.0;
   }
+  // Ticks go back only at a reset: the old run's states must not stand in for the new run's.
+  if (s.tick() + 16 < last_ship_tick_) {
+    settle(true);
+    ships_.clear();
+  }
+  last_ship_tick_ = s.tick();
   ships_[s.tick()] = out;
   while (ships_.size() > 4096) ships_.erase(ships_.begin());
   if (timeline_) settle(false);
@@ -139,11 +154,21 @@ void LiveTimeline::settle(bool all) {
     const std::uint64_t tick = pending_ticks_.front();
     auto it = ships_.find(tick);
     if (it == ships_.end() && !all && pending_.size() < 4) return;
-    if (it == ships_.end()) {
-      it = ships_.lower_bound(tick);
-      if (it == ships_.end() && !ships_.empty()) it = std::prev(ships_.end());
+    if (it == ships_.end() && !ships_.empty()) {  // the nearest tick's state, before or after
+      auto after = ships_.lower_bound(tick);
+      if (after == ships_.end()) it = std::prev(after);
+      else if (after == ships_.begin()) it = after;
+      else it = (after->first - tick) < (tick - std::prev(after)->first) ? after : std::prev(after);
     }
-    if (it != ships_.end()) pending_.front().ship.emplace(it->second);
+    if (it != ships_.end()) {
+      if (it->second.hs < 0) {
+        const auto& info = client_.view().session();
+        it->second.hs = info ? info->hs() : 0.0;
+        it->second.tp = info ? info->tp() : 0.0;
+        it->second.heading = info ? info->heading() : 0.0;
+      }
+      pending_.front().ship.emplace(it->second);
+    }
     timeline_->add(std::move(pending_.front()));
     pending_.pop_front();
     pending_ticks_.pop_front();
@@ -156,15 +181,30 @@ void LiveTimeline::on_event(const Event& e) {
     early_events_.push_back(e);
     return;
   }
-  if (e.kind() == EventKind::EVENT_RESET) timeline_->reset(offset_ + last_sim_time_ + scene_.dt);
-  else if (e.kind() == EventKind::EVENT_FINISHED) finished_ = true;
-  else apply_event(*timeline_, e, offset_ + e.sim_time());
+  // Events of a new run may come before its first frame (a poll takes events first): after a
+  // reset event, those earlier than the reset are the new run's.
+  if (e.kind() == EventKind::EVENT_RESET) {
+    if (frames_ran_ahead_) {
+      frames_ran_ahead_ = false;
+      timeline_->reset(offset_);
+    } else {
+      reset_at_ = e.sim_time();
+      timeline_->reset(offset_ + e.sim_time() + scene_.dt);
+    }
+  } else if (e.kind() == EventKind::EVENT_FINISHED) {
+    finished_ = true;
+  } else {
+    const bool new_run = reset_at_ && e.sim_time() < *reset_at_ - 1e-9;
+    apply_event(*timeline_, e, (new_run ? offset_ + *reset_at_ + scene_.dt : offset_) + e.sim_time());
+  }
 }
 
 bool LiveTimeline::wait_for(double t, std::chrono::milliseconds idle) {
   std::unique_lock lock(mutex_);
   for (;;) {
-    if (covers(t)) return true;
+    // Events travel on a topic of their own and may come after the frames of their tick: a frame
+    // is drawn once the session is kEventLag past it, so that its HUD and doors are complete.
+    if (covers(t + kEventLag)) return true;
     if (finished_) {
       // What is still in flight on the reliable topic comes within a moment.
       lock.unlock();

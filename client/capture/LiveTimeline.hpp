@@ -45,6 +45,7 @@ class LiveTimeline {
   void on_ship(const ShipState& s);
   void on_event(const Event& e);
   void settle(bool all);
+  static constexpr double kEventLag = 0.5;  ///< s of sim time
   [[nodiscard]] bool covers(double t) const { return !timeline_->empty() && timeline_->end() >= t - 1e-9; }
 
   SessionClient client_;
@@ -56,9 +57,13 @@ class LiveTimeline {
   std::vector<Event> early_events_;
   std::deque<render::Sample> pending_;    ///< frames waiting for their tick's ship state
   std::deque<std::uint64_t> pending_ticks_;
-  std::map<std::uint64_t, render::ShipSample> ships_;  ///< by tick, recent
+  std::map<std::uint64_t, render::ShipSample> ships_;  ///< by tick, recent; emptied at a reset
+  std::uint64_t last_ship_tick_{0};
   double offset_{0.0};                    ///< timeline time of this run's t = 0 (resets)
   double last_sim_time_{0.0};
+  /// The old run's time of a reset event not yet followed by a frame of the new run.
+  std::optional<double> reset_at_;
+  bool frames_ran_ahead_{false};          ///< a new run's frame came before its reset event
   bool finished_{false};
   std::chrono::steady_clock::time_point last_news_{std::chrono::steady_clock::now()};
   bool stop_{false};

@@ -417,7 +417,7 @@ void Renderer::overlay(Image& image, const ViewState& s) {
   if (s.hud.hs > 0)
     std::snprintf(buf, sizeof buf, "Hs %.1f m  Tp %.1f s  heading %.0f\u00b0", s.hud.hs, s.hud.tp, s.hud.heading * 180 / M_PI);
   else
-    std::snprintf(buf, sizeof buf, "still water");
+    std::snprintf(buf, sizeof buf, "%s", s.hud.motion.empty() ? "still water" : s.hud.motion.c_str());
   lines.emplace_back(buf);
   std::snprintf(buf, sizeof buf, "arrived %zu/%zu  MIIs %zu", s.hud.arrived, s.hud.total, s.hud.miis);
   lines.emplace_back(buf);

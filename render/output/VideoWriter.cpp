@@ -20,14 +20,17 @@ namespace {
 
 class Mp4Sink final : public FrameSink {
  public:
+  // The video is written under a partial name and renamed when whole: a capture that fails
+  // half-way leaves no file that looks finished (and an earlier video stays until then).
   Mp4Sink(const std::filesystem::path& file, int width, int height, double fps, int crf, const std::string& preset)
-      : file_(file), width_(width), height_(height) {
+      : file_(file), partial_(file.string() + ".partial"), width_(width), height_(height) {
     if (width % 2 || height % 2) throw std::invalid_argument("an MP4 (yuv420p) needs an even width and height, not " +
                                                              std::to_string(width) + "x" + std::to_string(height));
     // A dead encoder must show as a failed write, not kill us with SIGPIPE.
     std::signal(SIGPIPE, SIG_IGN);
     int fds[2];
-    if (pipe(fds) != 0) throw std::runtime_error(std::string("cannot make a pipe to ffmpeg: ") + std::strerror(errno));
+    // Close-on-exec: ffmpeg inherits its stdin and nothing else of ours (DDS sockets, files).
+    if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("cannot make a pipe to ffmpeg: ") + std::strerror(errno));
     const std::string size = std::to_string(width) + "x" + std::to_string(height);
     char rate[32];
     std::snprintf(rate, sizeof rate, "%.6g", fps);
@@ -35,7 +38,7 @@ class Mp4Sink final : public FrameSink {
     std::vector<std::string> args = {"ffmpeg", "-nostdin", "-hide_banner", "-loglevel", "error", "-y",
                                      "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size, "-framerate", rate, "-i", "-",
                                      "-c:v", "libx264", "-preset", preset, "-crf", crf_s, "-pix_fmt", "yuv420p",
-                                     "-movflags", "+faststart", file.string()};
+                                     "-movflags", "+faststart", "-f", "mp4", partial_.string()};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -51,14 +54,16 @@ class Mp4Sink final : public FrameSink {
       throw std::runtime_error(std::string("cannot start ffmpeg (Debian package ffmpeg): ") + std::strerror(rc));
     }
     fd_ = fds[1];
-    fcntl(fd_, F_SETFD, FD_CLOEXEC);
   }
 
   ~Mp4Sink() override {
-    try {
-      close();
-    } catch (...) {
+    if (fd_ >= 0) {  // not closed: the capture failed; the encoder's output is not a whole video
+      close_fd(fd_);
+      fd_ = -1;
     }
+    if (pid_ > 0) wait_encoder();
+    std::error_code ec;
+    std::filesystem::remove(partial_, ec);
   }
 
   void write(const Image& f) override {
@@ -90,6 +95,9 @@ class Mp4Sink final : public FrameSink {
       const int status = wait_encoder();
       if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
         throw std::runtime_error("ffmpeg failed writing " + file_.string() + " (status " + std::to_string(status) + ")");
+      std::error_code ec;
+      std::filesystem::rename(partial_, file_, ec);
+      if (ec) throw std::runtime_error("cannot rename " + partial_.string() + " to " + file_.string() + ": " + ec.message());
     }
   }
 
@@ -105,7 +113,7 @@ class Mp4Sink final : public FrameSink {
     return status;
   }
 
-  std::filesystem::path file_;
+  std::filesystem::path file_, partial_;
   int width_, height_;
   pid_t pid_{-1};
   int fd_{-1};

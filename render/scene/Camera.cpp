@@ -38,6 +38,10 @@ Camera::Camera(const std::string& name, const scene::Scene& scene) : name_(name)
   } else if (name.rfind("follow:", 0) == 0 && name.size() > 7) {
     kind_ = Kind::Follow;
     follow_ = name.substr(7);
+    if (follow_.find_first_not_of("0123456789") == std::string::npos) {
+      if (follow_.size() > 9) throw std::invalid_argument("camera " + name + ": no agent id that large");
+      follow_id_ = static_cast<std::uint32_t>(std::stoul(follow_));
+    }
   } else {
     for (const auto& c : scene.cameras)
       if (c.name == name) {
@@ -101,11 +105,9 @@ CameraPose Camera::pose(const DeckModel& model, const ViewState& state, double a
         if (l.text == follow_)
           for (const auto& body : state.bodies)
             if (body.id == l.agent) who = &body;
-      if (!who && !follow_.empty() && follow_.find_first_not_of("0123456789") == std::string::npos) {
-        const auto id = std::stoul(follow_);
+      if (!who && follow_id_)
         for (const auto& body : state.bodies)
-          if (body.id == id) who = &body;
-      }
+          if (body.id == *follow_id_) who = &body;
       if (!who) {
         // Not (yet) in the session: the last place it was seen, else the overview.
         if (last_follow_) return *last_follow_;

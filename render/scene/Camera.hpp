@@ -34,6 +34,7 @@ class Camera {
   enum class Kind { Overview, Top, Ship, Follow, Declared } kind_{Kind::Overview};
   std::string name_;
   std::string follow_;
+  std::optional<std::uint32_t> follow_id_;  ///< when NAME is a number: also an agent id
   std::optional<std::uint16_t> deck_;
   scene::CameraSpec declared_;
   std::optional<CameraPose> last_follow_;

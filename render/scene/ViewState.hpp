@@ -45,6 +45,7 @@ struct HudFigures {
   double heading{0.0};        ///< rad, wave heading relative to the ship
   std::size_t arrived{0}, total{0};
   std::size_t miis{0};        ///< motion-induced interruptions so far
+  std::string motion;         ///< what moves the ship when no sea state does (hs 0): "motion history", ...; empty: still water
 };
 
 struct ViewState {

@@ -24,7 +24,11 @@ inline double frame_time(const FramePlan& p, double begin, std::uint64_t k) {
   return begin + static_cast<double>(k) * p.speed / p.fps;
 }
 
-/// Frames from `begin` to `end` inclusive of both ends where they fall on a frame.
+/// More frames than this in one capture (46 days of video at 25 fps) is a mistake.
+inline constexpr std::uint64_t kMaxFrames = 100'000'000;
+
+/// Frames from `begin` to `end` inclusive of both ends where they fall on a frame. Throws
+/// std::invalid_argument beyond kMaxFrames.
 std::uint64_t frame_count(const FramePlan& p, double begin, double end);
 
 struct CaptureHooks {

@@ -1,6 +1,8 @@
 #include "render/timeline/SourceFiles.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <stdexcept>
 
@@ -18,6 +20,10 @@ namespace velos::render {
 namespace fs = std::filesystem;
 
 namespace {
+
+// Bounds of what a file VELOS wrote can hold; beyond, the file is damaged or not ours.
+constexpr sqlite3_int64 kMaxAgentId = 10'000'000;
+constexpr double kMaxTime = 1e7;  // s, 115 days
 
 class Db {
  public:
@@ -49,9 +55,11 @@ class Db {
   std::map<std::string, std::string> meta() {
     std::map<std::string, std::string> m;
     sqlite3_stmt* s = prepare("SELECT key, value FROM meta;");
-    while (sqlite3_step(s) == SQLITE_ROW)
+    while (sqlite3_step(s) == SQLITE_ROW) {
+      if (!sqlite3_column_text(s, 0)) continue;
       m[reinterpret_cast<const char*>(sqlite3_column_text(s, 0))] =
           sqlite3_column_text(s, 1) ? reinterpret_cast<const char*>(sqlite3_column_text(s, 1)) : "";
+    }
     sqlite3_finalize(s);
     return m;
   }
@@ -79,7 +87,10 @@ LoadedSource load_run(const fs::path& file, const std::optional<fs::path>& scene
   if (auto it = meta.find("overrides"); it != meta.end() && !it->second.empty()) {
     const auto j = nlohmann::json::parse(it->second, nullptr, false);
     if (!j.is_array()) throw std::runtime_error(db.file() + ": meta 'overrides' is not a JSON array");
-    for (const auto& o : j) overrides.push_back(o.get<std::string>());
+    for (const auto& o : j) {
+      if (!o.is_string()) throw std::runtime_error(db.file() + ": meta 'overrides' holds a " + std::string(o.type_name()) + ", not KEY=VALUE text");
+      overrides.push_back(o.get<std::string>());
+    }
   }
   fs::path scene_file;
   if (scene_override) scene_file = scene::scene_file(*scene_override);
@@ -95,7 +106,9 @@ LoadedSource load_run(const fs::path& file, const std::optional<fs::path>& scene
   {
     sqlite3_stmt* s = db.prepare("SELECT id, grp FROM agents ORDER BY id;");
     while (sqlite3_step(s) == SQLITE_ROW) {
-      const auto id = static_cast<std::size_t>(sqlite3_column_int64(s, 0));
+      const sqlite3_int64 raw = sqlite3_column_int64(s, 0);
+      if (raw < 0 || raw > kMaxAgentId) throw std::runtime_error(db.file() + ": agent id " + std::to_string(raw) + " out of range");
+      const auto id = static_cast<std::size_t>(raw);
       if (groups.size() <= id) groups.resize(id + 1);
       if (const auto* g = sqlite3_column_text(s, 1)) groups[id] = reinterpret_cast<const char*>(g);
     }
@@ -139,9 +152,13 @@ LoadedSource load_run(const fs::path& file, const std::optional<fs::path>& scene
       flush();
       tick = k;
       cur.t = sqlite3_column_double(s, 1);
+      if (!std::isfinite(cur.t) || std::abs(cur.t) > kMaxTime)
+        throw std::runtime_error(db.file() + ": sample time " + std::to_string(cur.t) + " at tick " + std::to_string(k) + " is not a time");
     }
+    const sqlite3_int64 id = sqlite3_column_int64(s, 2);
+    if (id < 0 || id > kMaxAgentId) throw std::runtime_error(db.file() + ": agent id " + std::to_string(id) + " out of range");
     AgentSample a;
-    a.id = static_cast<std::uint32_t>(sqlite3_column_int64(s, 2));
+    a.id = static_cast<std::uint32_t>(id);
     a.deck = static_cast<std::uint16_t>(sqlite3_column_int(s, 3));
     a.x = static_cast<float>(sqlite3_column_double(s, 4));
     a.y = static_cast<float>(sqlite3_column_double(s, 5));
@@ -167,6 +184,11 @@ LoadedSource load_recording(const fs::path& file, const std::optional<fs::path>&
   std::vector<std::string> groups;
   if (scene_override) {
     out.scene = scene::load_scene(scene::scene_file(*scene_override), rec.meta("case"));
+    try {  // the populations (colours) still come from the recorded scene if it is here
+      groups = server::host_of_recording(rec)->group_names();
+    } catch (const std::exception&) {
+      std::fprintf(stderr, "warning: the recorded scene %s is not here: one colour for every population\n", rec.meta("scene_file").c_str());
+    }
   } else {
     const auto host = server::host_of_recording(rec);
     out.scene = host->scene();
@@ -175,17 +197,20 @@ LoadedSource load_recording(const fs::path& file, const std::optional<fs::path>&
   out.timeline = std::make_unique<Timeline>(out.scene);
   Timeline& tl = *out.timeline;
   tl.set_groups(group_indices(out.scene, groups));
-  const double dt = std::stod(rec.meta("dt"));
+  const double dt = std::strtod(rec.meta("dt").c_str(), nullptr);
+  if (!(dt > 0 && dt < 10)) throw std::runtime_error(file.string() + ": meta dt '" + rec.meta("dt") + "' is not a time step in s");
 
-  // Each reset starts a run at tick 0 again: on the timeline the runs follow each other.
+  // Each reset starts a run at tick 0 again: on the timeline the runs follow each other, the next
+  // starting one tick after the reset's time in the last (a run may have no frame at all).
+  const std::vector<Event> events = rec.events();
   std::vector<double> offset{0.0};
+  for (const Event& e : events)
+    if (e.kind() == EventKind::EVENT_RESET) offset.push_back(offset.back() + e.sim_time() + dt);
   const auto ticks = rec.frame_ticks();
-  for (std::size_t i = 1; i < ticks.size(); ++i)
-    if (ticks[i].first != ticks[i - 1].first) {
-      offset.resize(ticks[i].first + 1, offset.back());
-      offset[ticks[i].first] = offset[ticks[i - 1].first] + static_cast<double>(ticks[i - 1].second + 1) * dt;
-    }
-  auto t_of = [&](std::uint32_t run, double t) { return (run < offset.size() ? offset[run] : offset.back()) + t; };
+  for (const auto& [run, tick] : ticks)
+    if (run >= offset.size()) throw std::runtime_error(file.string() + ": frames of run " + std::to_string(run) + " but only " +
+                                                       std::to_string(offset.size() - 1) + " resets in the events");
+  auto t_of = [&](std::uint32_t run, double t) { return offset[std::min<std::size_t>(run, offset.size() - 1)] + t; };
 
   std::map<std::pair<std::uint32_t, std::uint64_t>, ShipSample> ships;
   for (const auto& r : rec.ships()) {
@@ -211,7 +236,7 @@ LoadedSource load_recording(const fs::path& file, const std::optional<fs::path>&
     std::fprintf(stderr, "warning: %s has no ship table (an older recording): the ship is drawn upright\n", file.c_str());
 
   std::uint32_t run = 0;
-  for (const Event& e : rec.events()) {
+  for (const Event& e : events) {
     if (e.kind() == EventKind::EVENT_RESET) {
       ++run;
       tl.reset(t_of(run, 0.0));

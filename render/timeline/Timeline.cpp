@@ -12,6 +12,8 @@ Timeline::Timeline(const scene::Scene& scene) {
     doors_at_start_.push_back(d.open);
   }
   hud_.case_name = scene.name + (scene.case_name.empty() ? "" : " / " + scene.case_name);
+  if (scene.motion.source == scene::MotionSourceKind::History) hud_.motion = "motion history";
+  if (scene.motion.source == scene::MotionSourceKind::Accelerometer) hud_.motion = "accelerometer record";
   if (scene.motion.source == scene::MotionSourceKind::Rao) {
     still_.hs = scene.motion.spectrum.hs;
     still_.tp = scene.motion.spectrum.tp;
@@ -20,8 +22,11 @@ Timeline::Timeline(const scene::Scene& scene) {
 }
 
 void Timeline::add(Sample s) {
-  if (!samples_.empty() && s.t <= samples_.back().t) return;
+  if (!std::isfinite(s.t) || (!samples_.empty() && s.t <= samples_.back().t)) return;
   std::sort(s.agents.begin(), s.agents.end(), [](const AgentSample& a, const AgentSample& b) { return a.id < b.id; });
+  // An agent listed twice (a run's last tick is sampled twice) is one person.
+  s.agents.erase(std::unique(s.agents.begin(), s.agents.end(), [](const AgentSample& a, const AgentSample& b) { return a.id == b.id; }),
+                 s.agents.end());
   samples_.push_back(std::move(s));
 }
 
@@ -71,6 +76,7 @@ ViewState Timeline::at(double t) const {
 
   std::map<std::string, BlockedArea> blocked;
   std::map<std::uint32_t, std::string> names;
+  std::vector<std::string> carried;  // names of the avatars respawned by the last reset, in order
   for (const auto& c : changes_) {
     if (c.t > t) break;
     switch (c.kind) {
@@ -83,6 +89,10 @@ ViewState Timeline::at(double t) const {
       case Change::Kind::Reset:
         v.doors_open = doors_at_start_;
         blocked.clear();
+        // The participants stay: the host spawns their avatars again, in the order it spawned
+        // them, after the new run's crowd (SessionHost::rebuild_run); no join says so.
+        carried.clear();
+        for (const auto& [agent, text] : names) carried.push_back(text);
         names.clear();
         v.hud.miis = 0;
         break;
@@ -134,6 +144,11 @@ ViewState Timeline::at(double t) const {
       if (now.status == sample_status::kArrived) ++v.hud.arrived;
     }
     v.bodies.push_back(body);
+  }
+  if (!carried.empty()) {
+    std::size_t k = 0;
+    for (const AgentSample& a : s0.agents)
+      if (a.avatar && !names.count(a.id) && k < carried.size()) names[a.id] = carried[k++];
   }
   for (const auto& [agent, text] : names) v.labels.push_back({agent, text});
   return v;

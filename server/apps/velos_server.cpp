@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
                                        "against the recording and publish it (exit 1 on a difference)")
       ->check(CLI::ExistingFile);
   app.add_flag("--wait-start", o.wait_start, "Wait for a designer's start (velos-client ... do: resume) before stepping");
-  app.add_option("--wait-subscribers", o.wait_subscribers, "Start only when this many frame readers (clients, recorders, captures) have matched")
+  app.add_option("--wait-subscribers", o.wait_subscribers, "Start only when this many frame readers (clients, recorders, captures) have matched, with their session and ship readers")
       ->check(CLI::Range(0, 1000));
   app.add_option("--wait-timeout", o.wait_timeout, "Give up waiting for subscribers after this many s")
       ->check(CLI::Range(0.0, 3600.0));

@@ -39,6 +39,7 @@ class SessionPublisher {
   bool flush_frames(std::chrono::milliseconds timeout);
   [[nodiscard]] int frame_subscribers() const { return agents_.matched(); }
   [[nodiscard]] int session_subscribers() const { return session_.matched(); }
+  [[nodiscard]] int ship_subscribers() const { return ship_.matched(); }
   [[nodiscard]] int recorders() const { return reliable_agents_.matched(); }
   /// Readers of frames on either topic (a live capture reads the reliable one, as recorders do).
   [[nodiscard]] int frame_readers() const { return frame_subscribers() + recorders(); }

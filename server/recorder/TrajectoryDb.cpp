@@ -122,7 +122,7 @@ void TrajectoryDb::close() {
   sqlite3_finalize(sample_);
   sqlite3_finalize(event_);
   sqlite3_finalize(ship_);
-  sample_ = event_ = nullptr;
+  sample_ = event_ = ship_ = nullptr;
   exec("COMMIT;");
   sqlite3_close(db_);
   db_ = nullptr;

@@ -143,22 +143,30 @@ int write_report(const fs::path& dir, const ReportOptions& options) {
     const std::string recording = batch.value("session_recording", std::string());
     const std::string scene_file = batch.value("scene_file", std::string());
     if (recording.empty() && scene_file.empty()) pictures_note = "This batch does not name its scene file (made before VELOS kept it): no pictures.";
-    for (const auto& c : cases) {
-      if (!pictures_note.empty()) break;
-      fs::path source = recording;
-      if (recording.empty()) {
-        RunOptions ro;
-        ro.scene = scene_file;
-        ro.case_name = c == "base" ? "" : c;
-        ro.seed = derive_seed(batch["base_seed"].get<std::uint64_t>(), 0);
-        ro.seed_given = true;
-        for (const auto& o : batch.value("overrides", nlohmann::json::array())) ro.overrides.push_back(o.get<std::string>());
-        ro.out = out / "runs" / c;
-        if (run_once(ro) != 0) throw std::runtime_error("the run of case " + c + " for its pictures failed");
-        source = ro.out / "trajectories.sqlite";
+    try {
+      for (const auto& c : cases) {
+        if (!pictures_note.empty()) break;
+        fs::path source = recording;
+        if (recording.empty()) {
+          RunOptions ro;
+          ro.scene = scene_file;
+          ro.case_name = c == "base" ? "" : c;
+          ro.seed = derive_seed(batch["base_seed"].get<std::uint64_t>(), 0);
+          ro.seed_given = true;
+          for (const auto& o : batch.value("overrides", nlohmann::json::array())) ro.overrides.push_back(o.get<std::string>());
+          ro.out = out / "runs" / c;
+          if (run_once(ro) != 0) throw std::runtime_error("the run of case " + c + " for its pictures failed");
+          source = ro.out / "trajectories.sqlite";
+        }
+        pictures[c] = draw_case_pictures(source, dir / c, out, c, options.video);
+        std::printf("velos-sim report: pictures of case %s in %s\n", c.c_str(), out.c_str());
       }
-      pictures[c] = draw_case_pictures(source, dir / c, out, c, options.video);
-      std::printf("velos-sim report: pictures of case %s in %s\n", c.c_str(), out.c_str());
+    } catch (const std::exception& e) {
+      // The figures and tables stand without the pictures (a batch moved away from its scene
+      // file, no ffmpeg): the report says why and is written all the same.
+      pictures.clear();
+      pictures_note = std::string("No pictures: ") + e.what();
+      std::fprintf(stderr, "velos-sim report: no pictures: %s\n", e.what());
     }
   }
 

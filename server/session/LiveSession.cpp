@@ -58,7 +58,10 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
   if (o.wait_subscribers > 0) {
     std::fprintf(stderr, "velos-server: waiting for %d subscriber(s)\n", o.wait_subscribers);
     const bool joined = transport::wait_until(
-        [&] { return stop || (pub.frame_readers() >= o.wait_subscribers && pub.session_subscribers() >= o.wait_subscribers); },
+        [&] {
+          return stop || (pub.frame_readers() >= o.wait_subscribers && pub.session_subscribers() >= o.wait_subscribers &&
+                          pub.ship_subscribers() >= o.wait_subscribers);
+        },
         std::chrono::milliseconds(static_cast<long>(o.wait_timeout * 1000)));
     if (!joined) {
       std::fprintf(stderr, "velos-server: no %d subscriber(s) joined within %.1f s\n", o.wait_subscribers, o.wait_timeout);

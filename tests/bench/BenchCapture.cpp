@@ -51,7 +51,7 @@ ViewState crowd(const DeckModel& m, std::size_t n, std::uint64_t frame) {
     b.group = static_cast<std::uint16_t>(i % 2);
     b.look = i % 17 == 0 ? BodyLook::Interrupted : i % 11 == 0 ? BodyLook::Arrived : BodyLook::Moving;
   }
-  s.hud = {"ropax-deck5 / tipping", 4.0, 11.0, M_PI / 2, n / 11, n, 12};
+  s.hud = {"ropax-deck5 / tipping", 4.0, 11.0, M_PI / 2, n / 11, n, 12, ""};
   return s;
 }
 

@@ -153,17 +153,18 @@ TEST_F(Capture, LiveSessionAndItsRecordingMakeTheSameVideo) {
   const auto fa = decode(live, 320, 180, dir_), fb = decode(replayed, 320, 180, dir_);
   ASSERT_EQ(fa.size(), fb.size());
   // Live, the ship's state is best effort: a tick whose state was missed takes its neighbour's
-  // (one frame away), so now and then one frame differs a little, and H.264 carries that into
-  // the frames predicted from it until the next key frame. Measured: as PNGs, 1 of 554 frames
-  // differs; as video, the worst frame by 0.5 levels on average. A missed or misplaced body, a
-  // different roll or HUD would cost several levels.
+  // (one frame away), and H.264 carries such a difference into the frames predicted from it
+  // until the next key frame. Measured: the decoded videos identical in 7 of 7 runs (a frame is
+  // drawn live only when the session is 0.5 s past it, so that its events are in). A missed or
+  // misplaced body, a different roll or HUD costs several levels.
   double worst = 0;
   for (std::size_t i = 0; i < fa.size(); ++i) {
     double sum = 0;
     for (std::size_t k = 0; k < fa[i].size(); ++k) sum += std::abs(int(fa[i][k]) - int(fb[i][k]));
     worst = std::max(worst, sum / double(fa[i].size()));
+    if (sum / double(fa[i].size()) > 1.0) ADD_FAILURE() << "frame " << i << " differs by " << sum / double(fa[i].size()) << " levels";
   }
-  EXPECT_LT(worst, 1.5) << "mean difference of the worst frame, in 8-bit levels";
+  EXPECT_LT(worst, 1.0) << "mean difference of the worst frame, in 8-bit levels";
   RecordProperty("worst_frame_mean_abs_diff", std::to_string(worst));
   std::printf("live vs recording: %zu frames, worst frame mean |diff| %.3f levels\n", fa.size(), worst);
 }

@@ -66,7 +66,7 @@ inline render::ViewState render_state() {
   s.bodies[4].speed = 1.0;
   s.labels = {{4, "ana"}};
   s.doors_open = {false};
-  s.hud = {"render-test / still", 0.0, 0.0, 0.0, 1, 4, 1};
+  s.hud = {"render-test / still", 0.0, 0.0, 0.0, 1, 4, 1, ""};
   return s;
 }
 
