@@ -123,6 +123,31 @@ TEST_F(Capture, BadInputIsRefusedWithStatusTwo) {
   expect_refused({run_file().string(), "--out", (dir_ / "x.mp4").string(), "--width", "641"}, "even");
   expect_refused({run_file().string(), "--out", (dir_ / "x.mp4").string(), "--from", "500"}, "no frame");
   expect_refused({"--out", (dir_ / "x.mp4").string()}, "SOURCE");
+  expect_refused({run_file().string(), "--out", (dir_ / "x.mp4").string(), "--from", "nan"}, "not a sim time");
+}
+
+TEST_F(Capture, ARefusedCaptureLeavesAnEarlierVideoAsItWas) {
+  const fs::path video = dir_ / "kept.mp4";
+  std::ofstream(video) << "an earlier video";
+  const auto r = run_process({VELOS_CAPTURE, run_file().string(), "--out", video.string(), "--from", "500"}, dir_, 60s);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  std::ifstream in(video);
+  std::string text;
+  std::getline(in, text);
+  EXPECT_EQ(text, "an earlier video");
+  EXPECT_FALSE(fs::exists(video.string() + ".partial"));
+}
+
+TEST_F(Capture, DamagedRunFileIsRefusedWithStatusTwo) {
+  const fs::path copy = dir_ / "damaged.sqlite";
+  fs::copy_file(run_file(), copy, fs::copy_options::overwrite_existing);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(copy.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "UPDATE agents SET id = -5 WHERE id = 0;", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(db);
+  const auto r = run_process({VELOS_CAPTURE, copy.string(), "--out", (dir_ / "d.mp4").string()}, dir_, 60s);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("agent id -5 out of range"), std::string::npos) << r.err;
 }
 
 TEST_F(Capture, LiveSessionAndItsRecordingMakeTheSameVideo) {

@@ -1,4 +1,6 @@
 // The timeline: states between samples, and the changes between them.
+#include <map>
+
 #include <gtest/gtest.h>
 
 #include "render/timeline/Capture.hpp"
@@ -83,6 +85,45 @@ TEST_F(TimelineTest, RemovedAgentsAreNotDrawnAndRepeatedSamplesIgnored) {
   EXPECT_EQ(tl.at(0.0).bodies.size(), 1u);
 }
 
+TEST_F(TimelineTest, AnAgentListedTwiceIsOnePerson) {
+  Timeline tl(scene_);
+  Sample s = sample(0.0, 1.0f, sample_status::kArrived);
+  s.agents.push_back(s.agents[0]);
+  tl.add(s);
+  const ViewState v = tl.at(0.0);
+  EXPECT_EQ(v.bodies.size(), 2u);
+  EXPECT_EQ(v.hud.arrived, 1u);
+  EXPECT_EQ(v.hud.total, 2u);
+}
+
+TEST_F(TimelineTest, AvatarsKeepTheirNamesAcrossAReset) {
+  // Run 1: avatars 10 (ana) and 11 (kostas) after the crowd. The reset respawns them, in that
+  // order, after the new run's crowd: 2 and 3 here.
+  auto with_avatars = [](double t, std::vector<std::uint32_t> ids) {
+    Sample s;
+    s.t = t;
+    s.agents.push_back({0, 1, 1.0f, 0.0f, 0.0f, 0.0f, sample_status::kMoving, false});
+    for (auto id : ids) s.agents.push_back({id, 1, 2.0f, 0.0f, 0.0f, 0.0f, sample_status::kMoving, true});
+    return s;
+  };
+  Timeline tl(scene_);
+  tl.add(with_avatars(0.0, {10, 11}));
+  tl.add(with_avatars(5.0, {2, 3}));
+  tl.name(0.0, 10, "ana");
+  tl.name(0.0, 11, "kostas");
+  tl.reset(5.0);
+  tl.name(6.0, 4, "eleni");  // joined after the reset
+  tl.add(with_avatars(7.0, {2, 3, 4}));
+  const auto names = [&](double t) {
+    std::map<std::uint32_t, std::string> m;
+    for (const auto& l : tl.at(t).labels) m[l.agent] = l.text;
+    return m;
+  };
+  EXPECT_EQ(names(1.0), (std::map<std::uint32_t, std::string>{{10, "ana"}, {11, "kostas"}}));
+  EXPECT_EQ(names(5.0), (std::map<std::uint32_t, std::string>{{2, "ana"}, {3, "kostas"}}));
+  EXPECT_EQ(names(7.0), (std::map<std::uint32_t, std::string>{{2, "ana"}, {3, "kostas"}, {4, "eleni"}}));
+}
+
 TEST(FramePlanTest, FramesAreStepsOfSimTime) {
   FramePlan p;
   p.fps = 10;
@@ -92,6 +133,7 @@ TEST(FramePlanTest, FramesAreStepsOfSimTime) {
   p.speed = 2;
   EXPECT_EQ(frame_count(p, 0.0, 10.0), 51u);
   EXPECT_DOUBLE_EQ(frame_time(p, 1.0, 5), 2.0);
+  EXPECT_THROW(frame_count(p, 0.0, 1e12), std::invalid_argument) << "a span beyond any video";
 }
 
 }  // namespace
