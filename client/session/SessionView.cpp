@@ -30,7 +30,6 @@ bool SessionView::poll() {
   }
   ShipState ship;
   while (ship_reader_.take(ship)) {
-    ship_ = ship;
     if (on_ship) on_ship(ship);
     any = true;
   }

@@ -1,6 +1,6 @@
 #pragma once
 /// A client's view of a running session: the newest SessionInfo, the newest whole AgentFrame,
-/// the newest ShipState, and the events, as they arrive.
+/// the ship's states and the events, as they arrive.
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -30,8 +30,6 @@ class SessionView {
 
   [[nodiscard]] const std::optional<SessionInfo>& session() const { return session_; }
   [[nodiscard]] const std::optional<WholeFrame>& frame() const { return frames_.frame(); }
-  /// The ship's newest state (best effort: a slow reader sees the newest, not every tick's).
-  [[nodiscard]] const std::optional<ShipState>& ship() const { return ship_; }
   [[nodiscard]] const FrameAssembler& frames() const { return frames_; }
   /// Whole frames received.
   [[nodiscard]] std::uint64_t frames_received() const { return frames_.completed(); }
@@ -49,7 +47,8 @@ class SessionView {
   std::function<void(const WholeFrame&)> on_frame;
   /// Called for every event.
   std::function<void(const Event&)> on_event;
-  /// Called for every ship state received.
+  /// Called for every ship state received (best effort: a slow reader keeps the newest
+  /// ViewOptions::ship_history).
   std::function<void(const ShipState&)> on_ship;
 
  private:
@@ -58,7 +57,6 @@ class SessionView {
   transport::Reader<EventPubSubType> event_reader_;
   transport::Reader<ShipStatePubSubType> ship_reader_;
   std::optional<SessionInfo> session_;
-  std::optional<ShipState> ship_;
   FrameAssembler frames_;
   AgentFrame scratch_;
   std::uint64_t events_{0};

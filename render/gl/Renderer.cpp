@@ -1,7 +1,6 @@
 #include "render/gl/Renderer.hpp"
 
 #include <cmath>
-#include <malloc.h>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -213,26 +212,8 @@ GLuint upload(const std::vector<Vertex>& v) {
 
 }  // namespace
 
-namespace {
-
-/// llvmpipe allocates and frees its vertex and bin buffers of a crowd's size every frame, and so
-/// do we a frame's picture: glibc serves blocks that large with mmap and returns them at free,
-/// so every frame paid for its pages again (a fifth of a 10,000-body frame was page faults; how
-/// much depended on which sizes had been freed before, as glibc's threshold adapts). Keep them
-/// on the heap instead. Process-wide, set once; it only changes where memory comes from.
-void keep_frame_buffers_on_the_heap() {
-  static const bool done = [] {
-    mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
-    mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
-    return true;
-  }();
-  (void)done;
-}
-
-}  // namespace
-
 Renderer::Renderer(const DeckModel& model, int width, int height)
-    : context_((keep_frame_buffers_on_the_heap(), width), height), model_(model), gl_(std::make_unique<Gl>()), hud_text_(std::max(12, height / 36)),
+    : context_(width, height), model_(model), gl_(std::make_unique<Gl>()), hud_text_(std::max(12, height / 36)),
       label_text_(std::max(11, height / 48)) {
   Gl& g = *gl_;
   const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader), fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);

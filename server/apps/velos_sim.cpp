@@ -84,15 +84,13 @@ int main(int argc, char** argv) {
       std::vector<std::filesystem::path> dirs(merge_in.begin(), merge_in.end());
       return server::merge_batches(dirs, merge_out);
     }
+    report_options.pictures = !no_pictures;
+    report_options.video = !no_video;
     if (std::filesystem::is_regular_file(report_dir)) {
       std::filesystem::path out = report_out;
       if (out.empty()) out = std::filesystem::path(report_dir).replace_extension("").string() + "-report";
-      report_options.pictures = !no_pictures;
-      report_options.video = !no_video;
       return server::write_recording_report(report_dir, out, report_options);
     }
-    report_options.pictures = !no_pictures;
-    report_options.video = !no_video;
     return server::write_report(report_dir, report_options);
   });
 }
