@@ -114,3 +114,6 @@ add_dependencies(test_export velos-sim)
 velos_test(test_verify verification SERIAL TIMEOUT 900 SOURCES integration/TestVelosSimVerify.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_verify PRIVATE VELOS_TESTS_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(test_verify velos-sim test_verification test_motion_validity)
+
+# The page in a real browser (headless Chromium through puppeteer-core).
+add_subdirectory(web)

@@ -1,0 +1,2 @@
+# Browser tests: real velos-server, velos-gateway and headless Chromium (puppeteer-core).
+# (placeholder: the tests are being written)
