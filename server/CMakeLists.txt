@@ -52,3 +52,26 @@ velos_warnings(velos-server)
 add_executable(velos-motion apps/velos_motion.cpp)
 target_link_libraries(velos-motion PRIVATE velos_common CLI11::CLI11 nlohmann_json::nlohmann_json)
 velos_warnings(velos-motion)
+
+# velos-gateway: the session in a web browser (server/gateway/, docs/web-client.md).
+find_package(Boost 1.74 REQUIRED)
+find_package(OpenSSL REQUIRED)
+add_library(velos_gateway STATIC)
+target_sources(velos_gateway PRIVATE
+  gateway/BrowserCommand.cpp
+  gateway/BrowserMessages.cpp
+  gateway/BrowserSeat.cpp
+  gateway/Gateway.cpp
+  gateway/Glb.cpp
+  gateway/Invites.cpp
+  gateway/SceneAssets.cpp
+  gateway/WebServer.cpp)
+target_include_directories(velos_gateway PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(velos_gateway PUBLIC velos_client velos_timeline Boost::headers OpenSSL::SSL
+  PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+velos_warnings(velos_gateway)
+
+add_executable(velos-gateway apps/velos_gateway.cpp)
+target_link_libraries(velos-gateway PRIVATE velos_gateway CLI11::CLI11)
+target_compile_definitions(velos-gateway PRIVATE VELOS_WEB_ROOT="${CMAKE_BINARY_DIR}/client/web/dist")
+velos_warnings(velos-gateway)

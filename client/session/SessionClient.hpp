@@ -9,6 +9,7 @@
 
 #include <velosPubSubTypes.h>
 
+#include "client/session/SessionInputs.hpp"
 #include "client/session/SessionView.hpp"
 #include "idl/transport/Participant.hpp"
 
@@ -29,13 +30,17 @@ class SessionClient {
 
   // Inputs; each returns false if it could not be written. The server may still reject it: an
   // EVENT_REJECTED addressed to this participant says why.
-  bool move(double vx, double vy);
-  bool go_to(double x, double y);
+  bool move(double vx, double vy) { return inputs_.move(vx, vy); }
+  bool go_to(double x, double y) { return inputs_.go_to(x, y); }
   bool crew(CrewActionKind kind, const std::string& name = {}, double x0 = 0, double y0 = 0, double x1 = 0,
-            double y1 = 0, std::int32_t deck = -1);
-  bool control(ControlKind kind, std::uint64_t count = 0, double a = 0, double b = 0);
+            double y1 = 0, std::int32_t deck = -1) {
+    return inputs_.crew(kind, name, x0, y0, x1, y1, deck);
+  }
+  bool control(ControlKind kind, std::uint64_t count = 0, double a = 0, double b = 0) {
+    return inputs_.control(kind, count, a, b);
+  }
   /// Sends an avatar input as given (no check): for tests of the server's validation.
-  bool send(AvatarInput input);
+  bool send(AvatarInput input) { return inputs_.send(std::move(input)); }
 
   /// Polls the view, and sends a heartbeat when one is due.
   bool poll();
@@ -43,10 +48,10 @@ class SessionClient {
 
   [[nodiscard]] SessionView& view() { return view_; }
   [[nodiscard]] const SessionView& view() const { return view_; }
-  [[nodiscard]] const std::string& client_key() const { return key_; }
-  [[nodiscard]] std::uint32_t participant_id() const { return id_; }
-  [[nodiscard]] std::int32_t avatar() const { return avatar_; }
-  [[nodiscard]] bool joined() const { return id_ != 0; }
+  [[nodiscard]] const std::string& client_key() const { return inputs_.key(); }
+  [[nodiscard]] std::uint32_t participant_id() const { return inputs_.participant_id(); }
+  [[nodiscard]] std::int32_t avatar() const { return inputs_.avatar(); }
+  [[nodiscard]] bool joined() const { return inputs_.participant_id() != 0; }
   /// Why the last join failed.
   [[nodiscard]] const std::string& failure() const { return failure_; }
   /// Rejections of this participant's inputs seen so far.
@@ -54,23 +59,13 @@ class SessionClient {
   [[nodiscard]] const std::string& last_rejection() const { return last_rejection_; }
 
  private:
-  void heartbeat();
   void watch(const Event& e);
-  bool avatar_input(AvatarMode mode, double x, double y);
   void refresh_identity();
+  [[nodiscard]] std::uint64_t last_tick() const;
 
   SessionView view_;
-  transport::Writer<JoinPubSubType> join_;
-  transport::Writer<LeavePubSubType> leave_;
-  transport::Writer<HeartbeatPubSubType> heartbeat_;
-  transport::Writer<AvatarInputPubSubType> avatar_writer_;
-  transport::Writer<CrewActionPubSubType> crew_;
-  transport::Writer<SessionControlPubSubType> control_;
-  std::string key_;
-  std::uint32_t id_{0};
-  std::int32_t avatar_{-1};
-  std::uint64_t seq_{0};
-  std::chrono::steady_clock::time_point next_heartbeat_{};
+  SessionInputs inputs_;
+  bool joining_or_joined_{false};  // after leave(), the session's list may still name this client for a while
   std::string failure_;
   std::uint64_t rejections_{0};
   std::string last_rejection_;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "common/scene/SceneError.hpp"
+#include "idl/transport/Names.hpp"
 
 namespace velos::server {
 
@@ -54,36 +55,9 @@ Input input_of(const std::string& topic, const void* data, int size) {
   throw std::runtime_error("an input on an unknown topic " + topic);
 }
 
-const char* kind_name(EventKind k) {
-  switch (k) {
-    case EventKind::EVENT_STARTED: return "started";
-    case EventKind::EVENT_ARRIVED: return "arrived";
-    case EventKind::EVENT_MII_STARTED: return "mii_started";
-    case EventKind::EVENT_MII_ENDED: return "mii_ended";
-    case EventKind::EVENT_NO_ROUTE: return "no_route";
-    case EventKind::EVENT_DOOR_OPENED: return "door_opened";
-    case EventKind::EVENT_DOOR_CLOSED: return "door_closed";
-    case EventKind::EVENT_AREA_BLOCKED: return "area_blocked";
-    case EventKind::EVENT_AREA_UNBLOCKED: return "area_unblocked";
-    case EventKind::EVENT_GROUP_GUIDED: return "group_guided";
-    case EventKind::EVENT_ALARM: return "alarm";
-    case EventKind::EVENT_JOINED: return "joined";
-    case EventKind::EVENT_LEFT: return "left";
-    case EventKind::EVENT_REJECTED: return "rejected";
-    case EventKind::EVENT_SESSION_STARTED: return "session_started";
-    case EventKind::EVENT_PAUSED: return "paused";
-    case EventKind::EVENT_RESUMED: return "resumed";
-    case EventKind::EVENT_SPEED_CHANGED: return "speed_changed";
-    case EventKind::EVENT_RESET: return "reset";
-    case EventKind::EVENT_SEA_STATE_CHANGED: return "sea_state_changed";
-    case EventKind::EVENT_FINISHED: return "finished";
-  }
-  return "unknown";
-}
-
 EventKind kind_of(const std::string& s) {
   for (int k = 0; k <= static_cast<int>(EventKind::EVENT_FINISHED); ++k)
-    if (s == kind_name(static_cast<EventKind>(k))) return static_cast<EventKind>(k);
+    if (s == transport::event_kind_name(static_cast<EventKind>(k))) return static_cast<EventKind>(k);
   return EventKind::EVENT_REJECTED;
 }
 
@@ -227,7 +201,7 @@ void SessionWriter::events(const std::vector<Event>& events) {
     sqlite3_bind_int64(event_, 1, static_cast<sqlite3_int64>(e.seq()));
     sqlite3_bind_int64(event_, 2, static_cast<sqlite3_int64>(e.tick()));
     sqlite3_bind_double(event_, 3, e.sim_time());
-    sqlite3_bind_text(event_, 4, kind_name(e.kind()), -1, SQLITE_STATIC);
+    sqlite3_bind_text(event_, 4, transport::event_kind_name(e.kind()), -1, SQLITE_STATIC);
     sqlite3_bind_int(event_, 5, e.agent());
     sqlite3_bind_int64(event_, 6, e.participant());
     sqlite3_bind_text(event_, 7, e.client().c_str(), -1, SQLITE_TRANSIENT);

@@ -1,0 +1,66 @@
+#pragma once
+/// The inputs a session participant writes: its join and leave, its heartbeats, its avatar's
+/// moves, crew actions and session control. Who it is (participant id, avatar) is learnt from the
+/// session's own list by whoever reads the session (SessionClient, or the gateway for a browser).
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include <velosPubSubTypes.h>
+
+#include "idl/transport/Participant.hpp"
+
+namespace velos::client {
+
+/// A key for a client, unique on this host and across hosts (host name, process, moment).
+std::string make_client_key();
+
+class SessionInputs {
+ public:
+  explicit SessionInputs(transport::Participant& participant, std::string key = make_client_key());
+
+  /// Writes the join (transient-local: it reaches the server even if written before discovery).
+  bool join(const std::string& name, Role role);
+  /// Blocks (up to `timeout`) until the server's readers of every input topic have matched.
+  bool wait_for_server(std::chrono::milliseconds timeout);
+  /// Writes the leave and waits (briefly) for the server to acknowledge it; forgets the identity.
+  void leave();
+
+  /// Who the server says this client is; 0 and -1 until it has listed it.
+  void set_identity(std::uint32_t participant, std::int32_t avatar) {
+    id_ = participant;
+    avatar_ = avatar;
+  }
+
+  // Each returns false if the input could not be written.
+  bool move(double vx, double vy) { return avatar_input(AvatarMode::AVATAR_VELOCITY, vx, vy); }
+  bool go_to(double x, double y) { return avatar_input(AvatarMode::AVATAR_TARGET, x, y); }
+  bool crew(CrewActionKind kind, const std::string& name = {}, double x0 = 0, double y0 = 0, double x1 = 0,
+            double y1 = 0, std::int32_t deck = -1);
+  bool control(ControlKind kind, std::uint64_t count = 0, double a = 0, double b = 0);
+  /// Sends an avatar input as given (no check): for tests of the server's validation.
+  bool send(AvatarInput input) { return avatar_writer_.write(input); }
+  /// Sends a heartbeat if one is due (every 0.5 s while joined).
+  void heartbeat(std::uint64_t last_tick);
+
+  [[nodiscard]] const std::string& key() const { return key_; }
+  [[nodiscard]] std::uint32_t participant_id() const { return id_; }
+  [[nodiscard]] std::int32_t avatar() const { return avatar_; }
+
+ private:
+  bool avatar_input(AvatarMode mode, double x, double y);
+
+  transport::Writer<JoinPubSubType> join_;
+  transport::Writer<LeavePubSubType> leave_;
+  transport::Writer<HeartbeatPubSubType> heartbeat_;
+  transport::Writer<AvatarInputPubSubType> avatar_writer_;
+  transport::Writer<CrewActionPubSubType> crew_;
+  transport::Writer<SessionControlPubSubType> control_;
+  std::string key_;
+  std::uint32_t id_{0};
+  std::int32_t avatar_{-1};
+  std::uint64_t seq_{0};
+  std::chrono::steady_clock::time_point next_heartbeat_{};
+};
+
+}  // namespace velos::client

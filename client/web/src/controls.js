@@ -1,0 +1,116 @@
+// The buttons a role has, built from welcome.may: crew actions for crew and designers, the
+// session's controls for designers, the camera for everyone. Doors are toggled by clicking them.
+import { message } from './protocol.js';
+import { CAMERA_MODES } from './camera.js';
+
+const SPEEDS = [0.5, 1, 2, 4];
+
+function el(tag, props = {}, children = []) {
+  const e = Object.assign(document.createElement(tag), props);
+  for (const c of children) e.append(c);
+  return e;
+}
+
+function button(label, onClick, id) {
+  return el('button', { type: 'button', textContent: label, id: id ?? '', onclick: onClick });
+}
+
+function numberInput(id, label, value, step) {
+  const input = el('input', { type: 'number', id, value: String(value), step: String(step) });
+  return { input, row: el('label', { className: 'field' }, [label + ' ', input]) };
+}
+
+export class Controls {
+  /// panel: the element to fill; send(obj); rig: CameraRig; scene: /api/scene.
+  constructor({ panel, send, rig, scene, log }) {
+    this.panel = panel;
+    this.send = send;
+    this.rig = rig;
+    this.scene = scene;
+    this.log = log;
+    this.pendingGuide = null; // group name waiting for a target click
+    this.cameraSelect = null;
+  }
+
+  build(welcome) {
+    this.panel.replaceChildren();
+    const may = new Set(welcome?.may ?? []);
+    this.panel.append(this.cameraSection());
+    if (may.has('crew')) this.panel.append(this.crewSection());
+    if (may.has('control')) this.panel.append(this.designerSection());
+  }
+
+  cameraSection() {
+    const select = el('select', { id: 'camera-mode' });
+    for (const m of CAMERA_MODES) select.append(el('option', { value: m, textContent: m }));
+    select.value = this.rig.mode;
+    select.onchange = () => {
+      this.rig.setMode(select.value);
+      select.blur();
+    };
+    this.cameraSelect = select;
+    return el('div', { className: 'section' }, [el('label', { className: 'field' }, ['camera ', select])]);
+  }
+
+  showCamera(mode) {
+    if (this.cameraSelect) this.cameraSelect.value = mode;
+  }
+
+  crewSection() {
+    const groups = el('select', { id: 'guide-group' });
+    for (const g of this.scene.groups ?? []) groups.append(el('option', { value: g, textContent: g }));
+    const guide = button('Guide to\u2026', () => {
+      this.pendingGuide = groups.value || null;
+      if (this.pendingGuide) this.log.note(`click the deck where ${this.pendingGuide} should go`);
+    }, 'guide');
+    const alarm = button('Alarm', () => this.send(message.crew('sound_alarm')), 'alarm');
+    return el('div', { className: 'section' }, [el('div', { className: 'title', textContent: 'crew' }), groups, guide, alarm]);
+  }
+
+  designerSection() {
+    const c = (kind, fields) => this.send(message.control(kind, fields));
+    const speed = el('select', { id: 'speed' });
+    for (const s of SPEEDS) speed.append(el('option', { value: String(s), textContent: `${s}x` }));
+    speed.value = '1';
+    speed.onchange = () => c('speed', { factor: Number(speed.value) });
+    const seed = numberInput('seed', 'seed', 2, 1);
+    const hs = numberInput('hs', 'Hs m', 0, 0.5);
+    const tp = numberInput('tp', 'Tp s', 10, 0.5);
+    const heading = numberInput('heading', 'heading \u00b0', 90, 5);
+    const apply = () => {
+      c('sea_state', { hs: Number(hs.input.value), tp: Number(tp.input.value) });
+      c('heading', { heading: (Number(heading.input.value) * Math.PI) / 180 });
+    };
+    this.seaInputs = { hs: hs.input, tp: tp.input, heading: heading.input, seed: seed.input };
+    return el('div', { className: 'section' }, [
+      el('div', { className: 'title', textContent: 'session' }),
+      el('div', { className: 'row' }, [
+        button('Pause', () => c('pause'), 'pause'),
+        button('Resume', () => c('resume'), 'resume'),
+        button('Step', () => c('step', { count: 1 }), 'step'),
+        speed,
+      ]),
+      el('div', { className: 'row' }, [seed.row, button('Reset', () => c('reset', { count: Number(seed.input.value) }), 'reset')]),
+      el('div', { className: 'row' }, [hs.row, tp.row]),
+      el('div', { className: 'row' }, [heading.row, button('Apply', apply, 'apply-sea')]),
+    ]);
+  }
+
+  /// Shows the session's sea state in the inputs the first time it is known.
+  showSession(session) {
+    if (!this.seaInputs || this.seaShown || !session) return;
+    this.seaShown = true;
+    if (Number.isFinite(session.hs)) this.seaInputs.hs.value = String(session.hs);
+    if (Number.isFinite(session.tp) && session.tp > 0) this.seaInputs.tp.value = String(session.tp);
+    if (Number.isFinite(session.heading)) this.seaInputs.heading.value = String(Math.round((session.heading * 180) / Math.PI));
+    if (Number.isFinite(session.seed)) this.seaInputs.seed.value = String(session.seed + 1);
+  }
+
+  /// A deck click while a guide is pending goes to it; returns whether it was taken.
+  takeDeckClick(at) {
+    if (!this.pendingGuide) return false;
+    this.send(message.crew('guide_group', { name: this.pendingGuide, x0: at.x, y0: at.y, x1: at.x, y1: at.y }));
+    this.pendingGuide = null;
+    return true;
+  }
+}

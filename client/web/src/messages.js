@@ -1,0 +1,71 @@
+// What each of the gateway's JSON messages does to the page's state and pictures.
+
+const MAX_KEPT = 5000; // events and refusals kept for the tests and the log
+
+function keep(list, item) {
+  list.push(item);
+  if (list.length > MAX_KEPT) list.splice(0, list.length - MAX_KEPT);
+}
+
+/// parts: {state, log, bodies, doors, areas, onWelcome(msg), onSession(msg)} -> handle(msg)
+export function messageHandler(parts) {
+  const { state, log } = parts;
+
+  function onEvent(e) {
+    keep(state.events, e);
+    log.event(e);
+    switch (e.kind) {
+      case 'door_opened':
+      case 'door_closed':
+        state.doorsOpen[e.subject] = e.kind === 'door_opened';
+        parts.doors?.setOpen(e.subject, e.kind === 'door_opened');
+        break;
+      case 'area_blocked': parts.areas?.block(e.subject, e.detail); break;
+      case 'area_unblocked': parts.areas?.unblock(e.subject); break;
+      case 'mii_started': state.miiCount += 1; break;
+      case 'reset': parts.onReset?.(); break;
+      default: break;
+    }
+  }
+
+  const handlers = {
+    welcome(m) {
+      state.welcome = m;
+      parts.onWelcome?.(m);
+    },
+    joined(m) {
+      state.participant = m.participant;
+      state.avatar = m.avatar;
+      log.note(`joined as participant ${m.participant}${m.avatar >= 0 ? `, avatar ${m.avatar}` : ''}`);
+    },
+    join_failed(m) {
+      state.joinFailed = m.why ?? '';
+      log.note(`join failed: ${m.why}`);
+    },
+    session(m) {
+      state.session = m;
+      parts.bodies?.setParticipants(m.participants);
+      parts.onSession?.(m);
+    },
+    ship(m) {
+      state.ship = m;
+    },
+    groups(m) {
+      state.groups = m;
+      parts.bodies?.setGroups(m.of_agent);
+    },
+    event: onEvent,
+    refused(m) {
+      keep(state.refused, m);
+      log.refused(m);
+    },
+    pong(m) {
+      keep(state.pongs, m);
+    },
+  };
+
+  return (msg) => {
+    const h = msg && typeof msg === 'object' ? handlers[msg.type] : null;
+    if (h) h(msg);
+  };
+}

@@ -1,0 +1,46 @@
+// The three.js world: renderer, sky, lights, the world-fixed sea and the ship's group, which holds
+// everything that moves with the ship (deck, doors, areas, bodies). World and ship frames are
+// z up, as the scene's; the ship group's transform is the ship's motion (ship.js).
+import * as THREE from 'three';
+import { linearColour } from './colours.js';
+
+// The capture's lighting (render/gl/Renderer.cpp): colour * (0.45 + 0.55 |n . L|), written into
+// the picture without an sRGB encoding. three's Lambert BRDF divides by pi, so the lights carry
+// pi to give the same figures; the output stays linear so that a pixel equals the capture's.
+const SUN_DIRECTION = new THREE.Vector3(0.35, 0.25, 0.9).normalize();
+const AMBIENT = 0.45;
+const SUN = 0.55;
+
+export function createSceneView(canvas, scene) {
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(window.devicePixelRatio || 1);
+  renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
+  renderer.toneMapping = THREE.NoToneMapping;
+  renderer.setClearColor(linearColour(scene.palette?.sky, [0.78, 0.86, 0.94]), 1);
+
+  const world = new THREE.Scene();
+  world.add(new THREE.AmbientLight(0xffffff, AMBIENT * Math.PI));
+  const sun = new THREE.DirectionalLight(0xffffff, SUN * Math.PI);
+  sun.position.copy(SUN_DIRECTION);
+  world.add(sun, sun.target);
+
+  const sea = new THREE.Mesh(
+    new THREE.PlaneGeometry(40000, 40000),
+    new THREE.MeshLambertMaterial({ color: linearColour(scene.palette?.sea, [0.1, 0.3, 0.5]) }),
+  );
+  sea.name = 'sea';
+  world.add(sea);
+
+  const ship = new THREE.Group();
+  ship.name = 'ship';
+  world.add(ship);
+
+  function resize() {
+    const w = canvas.clientWidth || window.innerWidth;
+    const h = canvas.clientHeight || window.innerHeight;
+    renderer.setSize(w, h, false);
+    return { width: w, height: h };
+  }
+
+  return { renderer, world, ship, sea, resize };
+}

@@ -1,0 +1,120 @@
+// velos-gateway: a live session in a web browser. A DDS participant of the session on one side,
+// an HTTP + WebSocket server for the page (client/web/) on the other (docs/web-client.md).
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+
+#include "common/app/CliMain.hpp"
+#include "idl/transport/Participant.hpp"
+#include "server/gateway/Gateway.hpp"
+
+using namespace velos;
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop = true; }
+
+struct Options {
+  std::uint32_t domain{0};
+  std::string transport{"shm"};
+  std::string partition;
+  std::string discovery_server;
+  std::string listen{"127.0.0.1:8080"};
+  std::string tls_cert, tls_key;
+  std::string invites;
+  bool open{false};
+  std::string web_root{VELOS_WEB_ROOT};
+  std::string scene;
+  double wait{60.0};
+};
+
+bool split_listen(const std::string& text, std::string& address, std::uint16_t& port) {
+  const auto colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0) return false;
+  address = text.substr(0, colon);
+  const std::string p = text.substr(colon + 1);
+  if (p.empty() || p.size() > 5 || p.find_first_not_of("0123456789") != std::string::npos) return false;
+  const unsigned long v = std::stoul(p);
+  if (v > 65535) return false;
+  port = static_cast<std::uint16_t>(v);
+  return true;
+}
+
+int serve(const Options& o) {
+  gateway::GatewayOptions g;
+  g.session.domain = o.domain;
+  g.session.name = "velos-gateway";
+  transport::parse_transport(o.transport, g.session.transport);
+  g.session.partition = o.partition;
+  g.session.discovery_server = o.discovery_server;
+  split_listen(o.listen, g.web.address, g.web.port);
+  g.web.tls_cert = o.tls_cert;
+  g.web.tls_key = o.tls_key;
+  g.invites = o.open ? gateway::Invites::open_to_observers() : gateway::Invites::load(o.invites);
+  g.web_root = o.web_root;
+  if (!o.scene.empty()) g.scene = o.scene;
+  g.wait_session = std::chrono::milliseconds(static_cast<long long>(o.wait * 1000));
+  if (!std::filesystem::exists(g.web_root / "index.html"))
+    std::fprintf(stderr, "velos-gateway: warning: no page in %s (build the target velos_web, or give --web-root)\n",
+                 g.web_root.c_str());
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::fprintf(stderr, "velos-gateway: waiting for the session on domain %u (%s)\n", o.domain, o.transport.c_str());
+  gateway::Gateway gw(std::move(g));
+  std::fprintf(stderr, "velos-gateway: listening on %s\n", gw.url().c_str());
+  std::fflush(stderr);
+  gw.run(g_stop);
+  std::fprintf(stderr, "velos-gateway: stopped\n");
+  return app::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"velos-gateway: a live VELOS session in a web browser. Joins the session on its DDS domain and serves the\n"
+               "page (client/web) over HTTP and WebSocket: every browser sees the session and, with an invitation\n"
+               "token, takes part as that person (designer, crew, passenger or observer). docs/web-client.md.",
+               "velos-gateway"};
+  Options o;
+  app.add_option("--domain", o.domain, "DDS domain id of the session (0..232)")->check(CLI::Range(0, 232));
+  app.add_option("--transport", o.transport, "shm (shared memory, default) or udp-localhost")
+      ->check(CLI::IsMember({"shm", "udp-localhost"}));
+  auto* partition = app.add_option("--partition", o.partition, "The session's DDS partition, if it has one");
+  app.add_option("--discovery-server", o.discovery_server, "Discover through a Fast DDS Discovery Server at HOST:PORT")
+      ->check([](const std::string& v) {
+        transport::DiscoveryServerAddress a;
+        std::string why;
+        return transport::parse_discovery_server(v, a, &why) ? std::string() : why;
+      })
+      ->excludes(partition);
+  app.add_option("--listen", o.listen,
+                 "ADDRESS:PORT to serve the page on (default 127.0.0.1:8080, this host only; port 0: any free port, "
+                 "printed). Behind a reverse proxy: docs/web-client.md")
+      ->check([](const std::string& v) {
+        std::string a;
+        std::uint16_t p;
+        return split_listen(v, a, p) ? std::string() : "expected ADDRESS:PORT, e.g. 127.0.0.1:8080";
+      });
+  auto* cert = app.add_option("--tls-cert", o.tls_cert, "Serve HTTPS and WSS with this certificate chain (PEM)")->check(CLI::ExistingFile);
+  auto* key = app.add_option("--tls-key", o.tls_key, "... and this private key (PEM)")->check(CLI::ExistingFile);
+  cert->needs(key);
+  key->needs(cert);
+  auto* invites = app.add_option("--invites", o.invites, "Who may join: a YAML file of tokens with names and roles "
+                                                          "(docs/web-protocol.md)")
+                      ->check(CLI::ExistingFile);
+  auto* open = app.add_flag("--open", o.open, "No invitations: anybody who reaches the page may watch (as an observer), nobody may act");
+  invites->excludes(open);
+  app.add_option("--web-root", o.web_root, "Folder of the bundled page (default: the build tree's client/web/dist)");
+  app.add_option("--scene", o.scene, "The session's scene file, if its own path (SessionInfo.scene_file) is not on this host");
+  app.add_option("--wait", o.wait, "Give up if no session answers within this many s (default 60)")->check(CLI::Range(0.1, 86400.0));
+  return app::cli_main(app, argc, argv, [&] {
+    if (o.invites.empty() && !o.open) {
+      std::fprintf(stderr, "velos-gateway: give --invites FILE (who may join), or --open (anybody may watch)\n"
+                           "Run with --help for usage.\n");
+      return app::kExitBadInput;
+    }
+    return serve(o);
+  });
+}

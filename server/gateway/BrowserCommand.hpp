@@ -1,0 +1,53 @@
+#pragma once
+/// What a browser asks for (docs/web-protocol.md, "Browser to server"), decoded and checked: a
+/// message either becomes one well-formed command or is refused with the reason the page is told.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include <velos.h>
+
+namespace velos::gateway {
+
+struct MoveCommand {
+  double vx{0}, vy{0};  ///< m/s, ship frame
+};
+struct GoCommand {
+  double x{0}, y{0};  ///< m, ship frame
+};
+struct CrewCommand {
+  CrewActionKind kind{CrewActionKind::CREW_SOUND_ALARM};
+  std::string name;
+  double x0{0}, y0{0}, x1{0}, y1{0};  ///< m
+  std::int32_t deck{-1};
+};
+struct ControlCommand {
+  ControlKind kind{ControlKind::CONTROL_PAUSE};
+  std::uint64_t count{0};
+  double a{0}, b{0};  ///< as SessionControl.a and .b
+};
+struct PingCommand {
+  double t{0};
+};
+
+using BrowserCommand = std::variant<MoveCommand, GoCommand, CrewCommand, ControlCommand, PingCommand>;
+
+/// The message's `type` as the protocol names it: "move", "go", "crew", "control", "ping".
+const char* command_type(const BrowserCommand& c);
+
+struct DecodedCommand {
+  bool ok{false};
+  BrowserCommand command;
+  std::string error;  ///< when not ok: "malformed: ..." (the close reason; at most 120 bytes)
+};
+
+/// Decodes one text message. Every number must be finite and within what the wire can carry.
+DecodedCommand decode_command(std::string_view text);
+
+/// The message types `role` may send (the page shows its controls from it).
+std::vector<std::string> commands_of(Role role);
+bool role_may(Role role, const BrowserCommand& c);
+
+}  // namespace velos::gateway

@@ -1,0 +1,239 @@
+#include "server/gateway/Gateway.hpp"
+
+#include <cctype>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "server/gateway/BrowserCommand.hpp"
+#include "server/gateway/BrowserMessages.hpp"
+#include "idl/transport/Names.hpp"
+
+namespace velos::gateway {
+
+namespace {
+
+constexpr auto kPollEvery = std::chrono::milliseconds(2);
+
+/// The path of `target`, without its query.
+std::string path_of(const std::string& target) { return target.substr(0, target.find('?')); }
+
+/// The value of `key` in `target`'s query; empty if none. Tokens are [A-Za-z0-9_-]: nothing to
+/// percent-decode.
+std::string query_value(const std::string& target, const std::string& key) {
+  const auto q = target.find('?');
+  if (q == std::string::npos) return {};
+  std::istringstream in(target.substr(q + 1));
+  std::string pair;
+  while (std::getline(in, pair, '&'))
+    if (pair.rfind(key + "=", 0) == 0) return pair.substr(key.size() + 1);
+  return {};
+}
+
+const char* content_type(const std::string& name) {
+  const auto ends = [&](const char* ext) {
+    const std::string e(ext);
+    return name.size() >= e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0;
+  };
+  if (ends(".html")) return "text/html; charset=utf-8";
+  if (ends(".js")) return "text/javascript; charset=utf-8";
+  if (ends(".css")) return "text/css; charset=utf-8";
+  if (ends(".map") || ends(".json")) return "application/json";
+  if (ends(".png")) return "image/png";
+  if (ends(".svg")) return "image/svg+xml";
+  return "application/octet-stream";
+}
+
+bool plain_file_name(const std::string& name) {
+  if (name.empty() || name[0] == '.') return false;
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_')) return false;
+  return true;
+}
+
+auto share(std::string s) { return std::make_shared<const std::string>(std::move(s)); }
+
+}  // namespace
+
+Gateway::Gateway(GatewayOptions options)
+    : options_(std::move(options)), participant_(options_.session), view_(participant_), poll_timer_(io_) {
+  const bool answered = transport::wait_until([&] { view_.poll(); return view_.session().has_value(); }, options_.wait_session);
+  if (!answered)
+    throw std::runtime_error("no session answered on domain " + std::to_string(options_.session.domain) + " within " +
+                             std::to_string(options_.wait_session.count() / 1000) + " s (is velos-server running there?)");
+  const SessionInfo& info = *view_.session();
+  std::filesystem::path scene_file;
+  if (options_.scene) scene_file = *options_.scene;
+  else if (!info.scene_file().empty() && std::filesystem::exists(info.scene_file())) scene_file = info.scene_file();
+  else
+    throw std::runtime_error("the session's scene " + info.scene() + " (" + info.scene_file() +
+                             ") is not on this host: give --scene");
+  assets_ = make_scene_assets(scene_file, info.scene_case());
+  session_changed(info);
+  web_ = std::make_unique<WebServer>(io_, *this, options_.web);
+}
+
+Gateway::~Gateway() {
+  for (auto& [id, b] : browsers_)
+    if (b.seat) retirer_.retire(std::move(b.seat));
+}
+
+std::string Gateway::url() const {
+  return std::string(web_->tls() ? "https://" : "http://") + options_.web.address + ":" + std::to_string(port());
+}
+
+void Gateway::run(const std::atomic<bool>& stop) {
+  stop_ = &stop;
+  schedule_poll();
+  io_.run();
+}
+
+void Gateway::schedule_poll() {
+  poll_timer_.expires_after(kPollEvery);
+  poll_timer_.async_wait([this](const boost::system::error_code& ec) {
+    if (ec) return;
+    if (stop_ && stop_->load()) {
+      web_->stop();
+      for (auto& [id, b] : browsers_) b.link->close(CloseCode::Normal, "the gateway is stopping");
+      // Give the close frames a moment to go out, then end.
+      poll_timer_.expires_after(std::chrono::milliseconds(200));
+      poll_timer_.async_wait([this](const boost::system::error_code&) { io_.stop(); });
+      return;
+    }
+    poll();
+    schedule_poll();
+  });
+}
+
+void Gateway::broadcast_text(const std::string& text) {
+  const auto shared = share(text);
+  for (auto& [id, b] : browsers_) b.link->send_text(shared);
+}
+
+void Gateway::session_changed(const SessionInfo& info) {
+  if (!groups_message_ || info.seed() != groups_seed_) {
+    groups_seed_ = info.seed();
+    groups_ = agent_groups(assets_.scene, groups_seed_);
+    groups_message_ = share(groups_message(groups_seed_, groups_));
+    for (auto& [id, b] : browsers_) b.link->send_text(groups_message_);
+  }
+}
+
+void Gateway::poll() {
+  view_.on_event = [this](const Event& e) {
+    const auto text = share(event_message(e));
+    for (auto& [id, b] : browsers_) {
+      if (b.seat && e.kind() == EventKind::EVENT_REJECTED && b.seat->is_mine(e)) b.seat->rejected(e.detail());
+      b.link->send_text(text);
+    }
+  };
+  view_.on_ship = [this](const ShipState& s) { ship_ = s; };
+  view_.poll();
+  const auto now = BrowserSeat::Clock::now();
+  if (view_.session()) {
+    const SessionInfo& info = *view_.session();
+    std::string session = session_message(info);
+    if (session != last_session_) {
+      session_changed(info);
+      const auto shared = share(session);
+      for (auto& [id, b] : browsers_) b.link->offer(BrowserLink::Slot::Session, shared);
+      last_session_ = std::move(session);
+    }
+    for (auto& [id, b] : browsers_) {
+      if (!b.seat) continue;
+      switch (b.seat->update(info, now)) {
+        case BrowserSeat::Change::Joined: b.link->send_text(share(joined_message(b.seat->participant(), b.seat->avatar()))); break;
+        case BrowserSeat::Change::Failed: b.link->send_text(share(join_failed_message(b.seat->failure()))); break;
+        case BrowserSeat::Change::None: break;
+      }
+    }
+  }
+  if (view_.frames_received() != frames_seen_ && view_.frame()) {
+    frames_seen_ = view_.frames_received();
+    const auto frame = share(encode_frame(*view_.frame(), assets_.quantiser, assets_.deck_index));
+    std::shared_ptr<const std::string> ship = ship_ ? share(ship_message(*ship_)) : nullptr;
+    for (auto& [id, b] : browsers_) {
+      b.link->offer(BrowserLink::Slot::Frame, frame);
+      if (ship) b.link->offer(BrowserLink::Slot::Ship, ship);
+    }
+  }
+  const std::uint64_t tick = view_.frame() ? view_.frame()->tick : 0;
+  for (auto& [id, b] : browsers_)
+    if (b.seat) b.seat->heartbeat(tick);
+}
+
+HttpAnswer Gateway::file(const std::string& name) const {
+  if (!plain_file_name(name)) return {404, "text/plain; charset=utf-8", "not found\n"};
+  std::ifstream in(options_.web_root / name, std::ios::binary);
+  if (!in) return {404, "text/plain; charset=utf-8", "not found\n"};
+  std::ostringstream body;
+  body << in.rdbuf();
+  return {200, content_type(name), body.str()};
+}
+
+HttpAnswer Gateway::answer(const std::string& target) {
+  const std::string path = path_of(target);
+  if (path.rfind("/api/", 0) == 0) {
+    if (!options_.invites.find(query_value(target, "token")))
+      return {401, "text/plain; charset=utf-8", "no valid invitation token: open the page with ?token=...\n"};
+    if (path == "/api/scene") return {200, "application/json", assets_.scene_json};
+    if (path == "/api/decks.glb") return {200, "model/gltf-binary", assets_.decks_glb};
+    return {404, "text/plain; charset=utf-8", "not found\n"};
+  }
+  if (path == "/" || path == "/index.html") return file("index.html");
+  return file(path.substr(1));
+}
+
+std::optional<Invite> Gateway::admit(const std::string& target) {
+  if (path_of(target) != "/ws") return std::nullopt;
+  return options_.invites.find(query_value(target, "token"));
+}
+
+void Gateway::opened(const std::shared_ptr<BrowserLink>& link, const Invite& who) {
+  Browser b{link, nullptr, who};
+  link->send_text(share(welcome_message(who.name, who.role, false)));
+  if (groups_message_) link->send_text(groups_message_);
+  if (!last_session_.empty()) link->offer(BrowserLink::Slot::Session, share(last_session_));
+  try {
+    b.seat = std::make_unique<BrowserSeat>(options_.session, who);
+  } catch (const std::exception& e) {
+    link->send_text(share(join_failed_message(std::string("the gateway could not join: ") + e.what())));
+  }
+  std::fprintf(stderr, "velos-gateway: %s (%s) connected\n", who.name.c_str(), transport::role_name(who.role));
+  browsers_.emplace(link->id(), std::move(b));
+}
+
+void Gateway::message(BrowserLink& link, const std::string& text) {
+  const auto it = browsers_.find(link.id());
+  if (it == browsers_.end()) return;
+  Browser& b = it->second;
+  const DecodedCommand d = decode_command(text);
+  if (!d.ok) {
+    link.close(CloseCode::InvalidPayload, d.error);
+    return;
+  }
+  const char* type = command_type(d.command);
+  if (!role_may(b.who.role, d.command)) {
+    link.send_text(share(refused_message(type, std::string("a ") + transport::role_name(b.who.role) + " may not send " + type)));
+    return;
+  }
+  if (const auto* ping = std::get_if<PingCommand>(&d.command)) {
+    link.send_text(share(pong_message(ping->t, view_.frame() ? view_.frame()->tick : 0)));
+    return;
+  }
+  const std::string why = b.seat ? b.seat->send(d.command) : "not in the session";
+  if (!why.empty()) link.send_text(share(refused_message(type, why)));
+}
+
+void Gateway::closed(BrowserLink& link) {
+  const auto it = browsers_.find(link.id());
+  if (it == browsers_.end()) return;
+  std::fprintf(stderr, "velos-gateway: %s left (%llu frames sent, %llu skipped for a slow reader, %.1f MB)\n",
+               it->second.who.name.c_str(), static_cast<unsigned long long>(link.frames_sent()),
+               static_cast<unsigned long long>(link.frames_skipped()), static_cast<double>(link.bytes_sent()) / 1e6);
+  if (it->second.seat) retirer_.retire(std::move(it->second.seat));
+  browsers_.erase(it);
+}
+
+}  // namespace velos::gateway

@@ -1,0 +1,85 @@
+#pragma once
+/// velos-gateway: a DDS participant of one session and a web server for its browsers. It relays
+/// the session's state to every browser and each browser's inputs to the server as that person's
+/// own participant (BrowserSeat); it decides nothing about the simulation (docs/web-client.md).
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/steady_timer.hpp>
+
+#include "client/session/SessionView.hpp"
+#include "idl/transport/Participant.hpp"
+#include "server/gateway/BrowserSeat.hpp"
+#include "server/gateway/Invites.hpp"
+#include "server/gateway/SceneAssets.hpp"
+#include "server/gateway/SeatRetirer.hpp"
+#include "server/gateway/WebServer.hpp"
+
+namespace velos::gateway {
+
+struct GatewayOptions {
+  transport::ParticipantOptions session;  ///< the session's domain, transport, partition, discovery server
+  WebServerOptions web;
+  Invites invites;
+  std::filesystem::path web_root;  ///< the bundled page (index.html, app.js, style.css)
+  std::optional<std::filesystem::path> scene;  ///< instead of the session's own scene file
+  std::chrono::milliseconds wait_session{std::chrono::seconds(60)};
+};
+
+class Gateway final : public Hub {
+ public:
+  /// Waits for the session (throws std::runtime_error if none answers in time), loads its scene
+  /// (scene::InputError if it does not load), and listens.
+  explicit Gateway(GatewayOptions options);
+  ~Gateway() override;
+
+  /// Serves until `stop` is set (checked every few ms) or the io_context is stopped.
+  void run(const std::atomic<bool>& stop);
+  [[nodiscard]] std::uint16_t port() const { return web_->port(); }
+  [[nodiscard]] std::string url() const;
+
+  HttpAnswer answer(const std::string& target) override;
+  std::optional<Invite> admit(const std::string& target) override;
+  void opened(const std::shared_ptr<BrowserLink>& link, const Invite& who) override;
+  void message(BrowserLink& link, const std::string& text) override;
+  void closed(BrowserLink& link) override;
+
+ private:
+  struct Browser {
+    std::shared_ptr<BrowserLink> link;
+    std::unique_ptr<BrowserSeat> seat;
+    Invite who;
+  };
+
+  void poll();
+  void schedule_poll();
+  void broadcast_text(const std::string& text);
+  void session_changed(const SessionInfo& info);
+  HttpAnswer file(const std::string& name) const;
+
+  GatewayOptions options_;
+  boost::asio::io_context io_;
+  transport::Participant participant_;
+  client::SessionView view_;
+  SceneAssets assets_;
+  std::vector<std::uint16_t> groups_;
+  std::uint64_t groups_seed_{0};
+  std::shared_ptr<const std::string> groups_message_;
+  std::unique_ptr<WebServer> web_;
+  std::map<std::uint64_t, Browser> browsers_;
+  SeatRetirer retirer_;
+  boost::asio::steady_timer poll_timer_;
+  const std::atomic<bool>* stop_{nullptr};
+  std::uint64_t frames_seen_{0};
+  std::string last_session_;
+  std::optional<ShipState> ship_;
+};
+
+}  // namespace velos::gateway
