@@ -36,6 +36,8 @@ find_package(Freetype REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # Beast (HTTP + WebSocket) for velos-gateway; header-only
+find_package(OpenSSL REQUIRED)
 
 add_subdirectory(common)
 add_subdirectory(idl)

@@ -54,8 +54,6 @@ target_link_libraries(velos-motion PRIVATE velos_common CLI11::CLI11 nlohmann_js
 velos_warnings(velos-motion)
 
 # velos-gateway: the session in a web browser (server/gateway/, docs/web-client.md).
-find_package(Boost 1.74 REQUIRED)
-find_package(OpenSSL REQUIRED)
 add_library(velos_gateway STATIC)
 target_sources(velos_gateway PRIVATE
   gateway/BrowserCommand.cpp

@@ -117,3 +117,14 @@ add_dependencies(test_verify velos-sim test_verification test_motion_validity)
 
 # The page in a real browser (headless Chromium through puppeteer-core).
 add_subdirectory(web)
+
+# velos-gateway between a real server and WebSocket clients (Boost.Beast).
+add_library(velos_test_web_support STATIC support/WebSocketClient.cpp support/LiveGateway.cpp)
+target_include_directories(velos_test_web_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(velos_test_web_support PUBLIC velos_test_support Boost::headers Threads::Threads)
+target_compile_definitions(velos_test_web_support PRIVATE VELOS_SERVER="$<TARGET_FILE:velos-server>"
+  VELOS_GATEWAY="$<TARGET_FILE:velos-gateway>")
+velos_warnings(velos_test_web_support)
+velos_test(test_gateway integration TIMEOUT 240 SOURCES integration/TestGateway.cpp
+  LIBS velos_test_web_support SQLite::SQLite3 nlohmann_json::nlohmann_json)
+add_dependencies(test_gateway velos-server velos-gateway)

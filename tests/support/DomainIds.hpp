@@ -20,5 +20,10 @@ inline constexpr std::uint32_t kFlood = 113;
 inline constexpr std::uint32_t kPartitions = 114;
 inline constexpr std::uint32_t kImpersonation = 115;
 inline constexpr std::uint32_t kLiveCapture = 116;
+inline constexpr std::uint32_t kGatewayRelay = 117;
+inline constexpr std::uint32_t kGatewayBadInput = 118;
+inline constexpr std::uint32_t kGatewayRoles = 119;
+inline constexpr std::uint32_t kGatewayBench = 191;
+// The browser tests (tests/web/) take theirs from 150..189.
 inline constexpr std::uint32_t kSessionBench = 190;
 }  // namespace velos::test::domain

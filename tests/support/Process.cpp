@@ -60,6 +60,12 @@ void Process::kill() {
   if (!reaped_) ::kill(pid_, SIGKILL);
 }
 
+void Process::terminate() {
+  if (!reaped_) ::kill(pid_, SIGTERM);
+}
+
+std::string Process::err_so_far() const { return slurp(err_path_); }
+
 ProcessResult Process::wait(std::chrono::milliseconds timeout) {
   ProcessResult r;
   const auto deadline = std::chrono::steady_clock::now() + timeout;

@@ -27,6 +27,10 @@ class Process {
   ProcessResult wait(std::chrono::milliseconds timeout);
   /// Sends SIGKILL now.
   void kill();
+  /// Sends SIGTERM now (a clean stop); wait() then reaps it.
+  void terminate();
+  /// What it has written to stderr so far.
+  [[nodiscard]] std::string err_so_far() const;
   [[nodiscard]] int pid() const { return pid_; }
 
  private:

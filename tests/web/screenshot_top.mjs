@@ -35,6 +35,15 @@ function incentre([a, b, c]) {
   };
 }
 
+function inside([x, y], polygon) {
+  let yes = false;
+  for (let i = 0, j = polygon.length - 1; i < polygon.length; j = i++) {
+    const [xi, yi] = polygon[i], [xj, yj] = polygon[j];
+    if (yi > y !== yj > y && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) yes = !yes;
+  }
+  return yes;
+}
+
 await runWebTest('screenshot_top', async (s) => {
   const page = await s.open({ role: 'designer', camera: 'top', width: 1000, height: 800 });
   await waitForPage(page, 'the decks to load', () => window.velos.state.decksLoaded, 20000);
@@ -51,7 +60,7 @@ await runWebTest('screenshot_top', async (s) => {
     return a.tick === b.tick && b.rendered > a.rendered + 2 ? b : null;
   });
 
-  const artifacts = path.join(s.build, 'tests/artifacts');
+  const artifacts = s.artifacts;
   fs.mkdirSync(artifacts, { recursive: true });
   const file = path.join(artifacts, 'web-top.png');
   await page.screenshot({ path: file, type: 'png' });
@@ -72,6 +81,8 @@ await runWebTest('screenshot_top', async (s) => {
       const hit = document.elementFromPoint(p.px, p.py);
       return { ...p, onCanvas: hit?.id === 'view' };
     }, [x, y, z]);
+  const clearOfDoors = (c) =>
+    (scene.doors ?? []).every((d) => c.x < d.min[0] - 1 || c.x > d.max[0] + 1 || c.y < d.min[1] - 1 || c.y > d.max[1] + 1);
   const clearOf = (x, y, r) => agents.every((o) => Math.hypot(o.x - x, o.y - y) >= r);
 
   // A body: walking (a group colour) if any walks, else waiting (grey); not an avatar; alone.
@@ -105,7 +116,9 @@ await runWebTest('screenshot_top', async (s) => {
     assert.ok(Math.max(...seen) - Math.min(...seen) < 20, `grey body looks coloured: ${seen}`);
   }
 
-  // Plain floor: the roomiest floor-coloured triangle of the deck's mesh with no one near it.
+  // Plain floor: the roomiest floor-coloured triangle of the deck's mesh with no one near it, and
+  // outside the scene's areas (an assembly station's floor is drawn over it in its own colour) and
+  // away from doors (drawn over the floor of their doorway).
   const glb = await page.evaluate(async (token) => {
     const r = await fetch(`/api/decks.glb?token=${token}`);
     return Array.from(new Uint8Array(await r.arrayBuffer()));
@@ -114,7 +127,7 @@ await runWebTest('screenshot_top', async (s) => {
   const floors = readGlbTriangles(Buffer.from(glb))
     .filter((t) => near(t.colour, floorColour, 0.002) && t.points.every((p) => Math.abs(p[2] - deckZ) < 0.05))
     .map((t) => incentre(t.points))
-    .filter((c) => c.r > 0.4 && clearOf(c.x, c.y, 1.5))
+    .filter((c) => c.r > 0.4 && clearOf(c.x, c.y, 1.5) && !(scene.areas ?? []).some((a) => inside([c.x, c.y], a.polygon)) && clearOfDoors(c))
     .sort((a, b) => b.r - a.r);
   let floor = null;
   for (const c of floors) {

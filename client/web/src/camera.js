@@ -7,8 +7,8 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
 export const CAMERA_MODES = ['follow', 'first', 'overview', 'top'];
 
-const FOLLOW_BACK = 4.5; // m behind the avatar
-const FOLLOW_UP = 2.6; // m above its deck
+const FOLLOW_BACK = 6.0; // m behind the avatar
+const FOLLOW_UP = 3.2; // m above its deck
 const FOLLOW_LOOK_AT = 1.2; // m above its deck
 const EYES = 1.6; // m above its deck
 const TOP_MARGIN = 1.06; // the top view shows a little more than the bounds

@@ -1,7 +1,7 @@
 // Child processes that are always ended: SIGTERM, then SIGKILL after a bound, and SIGKILL on any
 // exit of the test process, so a failed test leaves nothing running.
 import { spawn } from 'node:child_process';
-import { sleep } from './wait.mjs';
+import { bound } from './wait.mjs';
 
 const running = new Set();
 
@@ -55,7 +55,7 @@ export function startProcess(name, file, args) {
     async stop(signal = 'SIGTERM', graceMs = 5000) {
       if (!running.has(child)) return exited;
       child.kill(signal);
-      const done = await Promise.race([exited, sleep(graceMs).then(() => null)]);
+      const done = await Promise.race([exited, bound(graceMs).then(() => null)]);
       if (done) return done;
       child.kill('SIGKILL');
       return exited;

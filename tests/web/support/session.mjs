@@ -8,7 +8,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { startProcess } from './processes.mjs';
-import { sleep, waitFor } from './wait.mjs';
+import { bound, waitFor } from './wait.mjs';
 
 const CHROMIUM = '/usr/bin/chromium';
 const CHROMIUM_ARGS = ['--no-sandbox', '--headless=new', '--enable-unsafe-swiftshader', '--use-angle=swiftshader', '--ignore-gpu-blocklist'];
@@ -49,6 +49,7 @@ export class WebSession {
     this.build = required('VELOS_BUILD');
     this.source = required('VELOS_SOURCE');
     this.webRoot = required('VELOS_WEB_ROOT');
+    this.artifacts = process.env.VELOS_ARTIFACTS || path.join(this.build, 'tests/artifacts');
     this.domain = domainFor(testName);
     this.dir = fs.mkdtempSync(path.join(os.tmpdir(), `velos-web-${testName}-`));
     this.recording = path.join(this.dir, 'session.sqlite');
@@ -96,7 +97,10 @@ export class WebSession {
     if (camera) query.set('camera', camera);
     await page.goto(`${this.base}/?${query}`, { waitUntil: 'load', timeout: 20000 });
     this.pages.push(page);
-    if (waitForFrames) await waitForPage(page, 'frames to be drawn', () => window.velos?.state?.frames > 2, 20000);
+    if (waitForFrames) {
+      await waitForPage(page, 'frames to be drawn', () => window.velos?.state?.frames > 2, 20000);
+      await waitForPage(page, 'the server to list this person', () => window.velos.state.participant !== null, 15000);
+    }
     return page;
   }
 
@@ -113,11 +117,32 @@ export class WebSession {
   }
 
   async close() {
-    const bounded = (p, ms) => Promise.race([p, sleep(ms)]);
+    const bounded = (p, ms) => Promise.race([p, bound(ms)]);
     if (this.browser) await bounded(this.browser.close().catch(() => {}), 5000);
     this.browser?.process()?.kill('SIGKILL');
     if (this.gateway) await this.gateway.stop('SIGTERM', 5000);
     if (this.server) await this.server.stop('SIGTERM', 5000);
+  }
+
+  /// What each page knew, for a failure's report.
+  async pagesReport() {
+    const out = [];
+    for (const page of this.pages) {
+      const st = await Promise.race([
+        page.evaluate(() => {
+          const s = window.velos?.state;
+          if (!s) return 'no window.velos';
+          return JSON.stringify({
+            url: location.search, httpStatus: s.httpStatus, connected: s.connected, closed: s.closed,
+            welcome: s.welcome, participant: s.participant, avatar: s.avatar, status: s.session?.status,
+            frames: s.frames, lastFrame: s.lastFrame, refused: s.refused, events: s.events.slice(-12),
+          });
+        }).catch((e) => `cannot read the page: ${e.message}`),
+        bound(3000).then(() => 'the page did not answer'),
+      ]);
+      out.push(`[page] ${st}`);
+    }
+    return out.join('\n');
   }
 
   report() {
@@ -154,7 +179,7 @@ export async function runWebTest(name, body, options = {}) {
   } catch (e) {
     failed = true;
     console.error(`${name}: FAIL: ${e.stack ?? e}`);
-    if (session) console.error(`--- what the programs and the browser said ---\n${session.report()}`);
+    if (session) console.error(`--- what the programs and the browser said ---\n${session.report()}\n${await session.pagesReport()}`);
   } finally {
     if (session) await session.close();
     clearTimeout(watchdog);
