@@ -128,3 +128,8 @@ velos_warnings(velos_test_web_support)
 velos_test(test_gateway integration TIMEOUT 240 SOURCES integration/TestGateway.cpp
   LIBS velos_test_web_support SQLite::SQLite3 nlohmann_json::nlohmann_json)
 add_dependencies(test_gateway velos-server velos-gateway)
+add_executable(velos-gateway-bench bench/BenchGateway.cpp)
+target_link_libraries(velos-gateway-bench PRIVATE velos_test_web_support velos_client CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(velos-gateway-bench PRIVATE VELOS_SERVER="$<TARGET_FILE:velos-server>" VELOS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(velos-gateway-bench velos-server velos-gateway)
+velos_warnings(velos-gateway-bench)

@@ -240,6 +240,9 @@ struct WebServer::Impl {
       tcp::socket socket = co_await acceptor.async_accept(asio::redirect_error(use_awaitable, ec));
       if (ec == asio::error::operation_aborted || !acceptor.is_open()) co_return;
       if (ec) continue;  // e.g. out of descriptors: the next accept may work
+      // Frames are written whole and at once: Nagle's wait for an acknowledgement (up to the
+      // peer's delayed-ACK 40 ms) would only add latency.
+      socket.set_option(tcp::no_delay(true), ec);
       if (tls) asio::co_spawn(io, serve_tls(std::move(socket)), asio::detached);
       else asio::co_spawn(io, serve(beast::tcp_stream(std::move(socket))), asio::detached);
     }

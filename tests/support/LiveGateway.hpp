@@ -50,6 +50,7 @@ class LiveGateway {
   [[nodiscard]] std::string token(const std::string& role) const;
   [[nodiscard]] const std::filesystem::path& recording() const { return recording_; }
   [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
+  [[nodiscard]] int server_pid() const { return server_ ? server_->pid() : -1; }
   /// Is the server still running?
   [[nodiscard]] bool server_alive() const;
   /// Stops the server cleanly (its recording is then complete); its stderr.

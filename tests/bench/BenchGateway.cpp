@@ -1,0 +1,226 @@
+// velos-gateway-bench: a real velos-server with N agents at 30 Hz, first alone, then with
+// velos-gateway relaying it to B WebSocket clients (the page's protocol). Prints, for each N:
+// the session's tick rate and the server's CPU time per tick without and with the gateway, the
+// frames and bytes per second each browser got, and the latency from the server's tick (its
+// stamp) to a browser's receipt. Optionally (--page) the frames per second the page draws in
+// headless Chromium (tests/web/bench_page.mjs). Figures in docs/performance.md.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "client/session/SessionView.hpp"
+#include "common/app/CliMain.hpp"
+#include "idl/transport/Participant.hpp"
+#include "tests/support/DomainIds.hpp"
+#include "tests/support/LiveGateway.hpp"
+#include "tests/support/Process.hpp"
+#include "tests/support/WebSocketClient.hpp"
+
+using namespace velos;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// An open deck four times as long as it is wide, everyone starting in its aft half (1 person
+/// per m^2) and walking to its forward end: nobody arrives within the bench.
+fs::path write_scene(const fs::path& dir, std::size_t n, double rate) {
+  const double width = std::sqrt(static_cast<double>(n) / 2.0), length = 4.0 * width;
+  fs::create_directories(dir);
+  {
+    std::ofstream obj(dir / "deck.obj");
+    obj << "v 0 0 0\nv " << length << " 0 0\nv " << length << " " << width << " 0\nv 0 " << width << " 0\nf 1 2 3\nf 1 3 4\n";
+  }
+  std::ofstream y(dir / "scene.yaml");
+  y << "velos_scene: 1\nname: gateway-bench-" << n << "\n"
+    << "simulation: {dt: " << 1.0 / rate << ", duration: 3600, seed: 1, sample_interval: 1.0}\n"
+    << "geometry:\n  units: m\n  up: z\n  navmesh: {cell_size: 0.3}\n  decks:\n    - {id: 1, name: Open deck, mesh: deck.obj, z: 0}\n"
+    << "topology:\n  areas:\n"
+    << "    - {name: aft, kind: room, deck: 1, polygon: [[1, 1], [" << length / 2 << ", 1], [" << length / 2 << ", " << width - 1
+    << "], [1, " << width - 1 << "]]}\n"
+    << "    - {name: fore, kind: assembly, deck: 1, polygon: [[" << length - 3 << ", 1], [" << length - 1 << ", 1], [" << length - 1
+    << ", " << width - 1 << "], [" << length - 3 << ", " << width - 1 << "]]}\n"
+    << "minds:\n  default:\n    relaxation_time: 0.5\n    arrival_radius: 1.0\n    behaviours:\n"
+    << "      - {kind: path_following, weight: 1.0, distance: 1.5, radius: 1.5}\n"
+    << "      - {kind: separation, weight: 0.5, radius: 0.6}\n"
+    << "      - {kind: containment, weight: 1.0, radius: 0.3}\n"
+    << "populations:\n  - {name: crowd, count: " << n << ", start: aft, target: fore, speed: {min: 0.4, max: 0.6}}\n"
+    << "ship_motion: {source: none}\n";
+  return dir / "scene.yaml";
+}
+
+double cpu_seconds(int pid) {
+  std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
+  std::string s((std::istreambuf_iterator<char>(f)), {});
+  const auto paren = s.rfind(')');
+  if (paren == std::string::npos) return std::nan("");
+  std::istringstream in(s.substr(paren + 2));
+  std::string field;
+  double utime = 0, stime = 0;
+  for (int i = 3; in >> field; ++i) {
+    if (i == 14) utime = std::stod(field);
+    if (i == 15) {
+      stime = std::stod(field);
+      break;
+    }
+  }
+  return (utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+double monotonic_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
+json percentiles(std::vector<double> v) {
+  json j{{"n", v.size()}};
+  if (v.empty()) return j;
+  std::sort(v.begin(), v.end());
+  auto rank = [&](double p) { return v[std::clamp<std::size_t>(static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size()))), 1, v.size()) - 1]; };
+  j["p50"] = rank(0.5);
+  j["p99"] = rank(0.99);
+  j["max"] = v.back();
+  return j;
+}
+
+/// The session's tick rate and the server's CPU per tick over `seconds`, read by an observer.
+json session_rate(std::uint32_t domain, int server_pid, double seconds) {
+  transport::ParticipantOptions po;
+  po.domain = domain;
+  po.name = "velos-gateway-bench";
+  transport::Participant participant(po);
+  client::SessionView view(participant);
+  transport::wait_until([&] { view.poll(); return view.session() && view.session()->status() == SessionStatus::SESSION_RUNNING; }, 60s);
+  if (!view.session()) return {{"error", "no session"}};
+  std::this_thread::sleep_for(2s);  // past the start
+  view.poll();
+  const auto t0 = Clock::now();
+  const auto tick0 = view.session()->tick();
+  const double cpu0 = cpu_seconds(server_pid);
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  view.poll();
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  const auto ticks = view.session()->tick() - tick0;
+  const double cpu = cpu_seconds(server_pid) - cpu0;
+  return {{"ticks_per_s", static_cast<double>(ticks) / wall}, {"server_cpu_ms_per_tick", ticks ? 1e3 * cpu / static_cast<double>(ticks) : 0.0},
+          {"server_cpu_share", cpu / wall}};
+}
+
+struct BrowserFigures {
+  std::uint64_t frames{0}, bytes{0};
+  std::vector<double> latency_ms;
+};
+
+void read_as_browser(std::uint16_t port, const std::string& target, const std::atomic<bool>& stop, BrowserFigures& out) {
+  test::WebSocketClient c(port, target);
+  while (!stop) {
+    const auto m = c.read(2s);
+    if (!m) break;
+    if (!m->binary) continue;
+    const double at = monotonic_ms();
+    const auto f = test::decode_browser_frame(m->data);
+    ++out.frames;
+    out.bytes += m->data.size();
+    out.latency_ms.push_back(at - f.server_ms);
+  }
+}
+
+json run_case(std::size_t n, int browsers, double seconds, double rate, bool page) {
+  const fs::path dir = test::fresh_dir("gateway-bench-" + std::to_string(n));
+  const fs::path scene = write_scene(dir / "scene", n, rate);
+  const std::uint32_t domain = test::domain::kGatewayBench;
+  const std::vector<std::string> server_args{"--rate", std::to_string(rate)};
+  json out{{"agents", n}, {"browsers", browsers}, {"rate_hz", rate}, {"seconds", seconds}};
+
+  std::fprintf(stderr, "velos-gateway-bench: %zu agents, the server alone ...\n", n);
+  {
+    std::vector<std::string> argv{VELOS_SERVER, scene.string(), "--domain", std::to_string(domain)};
+    argv.insert(argv.end(), server_args.begin(), server_args.end());
+    test::Process server(argv, dir);
+    out["alone"] = session_rate(domain, server.pid(), seconds);
+    server.terminate();
+    server.wait(20s);
+  }
+  std::fprintf(stderr, "velos-gateway-bench: %zu agents, through the gateway to %d browsers ...\n", n, browsers);
+  test::LiveGatewayOptions o;
+  o.scene = scene.string();
+  o.domain = domain;
+  o.server_args = server_args;
+  o.record = false;
+  test::LiveGateway g("gateway-bench-live-" + std::to_string(n), o);
+  std::atomic<bool> stop{false};
+  std::vector<BrowserFigures> figures(static_cast<std::size_t>(browsers));
+  std::vector<std::thread> readers;
+  for (int b = 0; b < browsers; ++b)
+    readers.emplace_back([&, b] { read_as_browser(g.port(), g.ws_target("observer"), stop, figures[static_cast<std::size_t>(b)]); });
+  json page_fps;
+  std::thread page_thread;
+  if (page) {
+    page_thread = std::thread([&] {
+      const std::string url = "http://127.0.0.1:" + std::to_string(g.port()) + "/?token=" + g.token("observer") + "&camera=overview";
+      const auto r = test::run_process({"/usr/bin/env", "node", VELOS_SOURCE_DIR "/tests/web/bench_page.mjs", url}, dir, 120s);
+      page_fps = r.out + r.err;
+    });
+  }
+  out["through_gateway"] = session_rate(domain, g.server_pid(), seconds);
+  stop = true;
+  for (auto& t : readers) t.join();
+  if (page_thread.joinable()) page_thread.join();
+  json per_browser = json::array();
+  std::vector<double> all_latency;
+  for (const auto& f : figures) {
+    per_browser.push_back({{"frames_per_s", static_cast<double>(f.frames) / (seconds + 2.0)},
+                           {"MB_per_s", static_cast<double>(f.bytes) / 1e6 / (seconds + 2.0)}});
+    all_latency.insert(all_latency.end(), f.latency_ms.begin(), f.latency_ms.end());
+  }
+  out["browsers_got"] = per_browser;
+  out["latency_ms"] = percentiles(all_latency);
+  if (page) out["page"] = page_fps;
+  const double alone = out["alone"].value("ticks_per_s", 0.0), with = out["through_gateway"].value("ticks_per_s", 0.0);
+  std::printf("agents=%zu browsers=%d: ticks/s alone %.2f, with the gateway %.2f (%+.1f%%); server CPU/tick %.2f -> %.2f ms; "
+              "per browser %.1f frames/s, %.2f MB/s; latency tick->browser p50 %.1f ms, p99 %.1f ms\n",
+              n, browsers, alone, with, alone > 0 ? 100.0 * (with - alone) / alone : 0.0,
+              out["alone"].value("server_cpu_ms_per_tick", 0.0), out["through_gateway"].value("server_cpu_ms_per_tick", 0.0),
+              per_browser.empty() ? 0.0 : per_browser[0]["frames_per_s"].get<double>(),
+              per_browser.empty() ? 0.0 : per_browser[0]["MB_per_s"].get<double>(), out["latency_ms"].value("p50", 0.0),
+              out["latency_ms"].value("p99", 0.0));
+  if (page) std::printf("%s\n", page_fps.get<std::string>().c_str());
+  std::fflush(stdout);
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"velos-gateway-bench: a real session through velos-gateway to WebSocket clients: tick rate, bandwidth, latency",
+               "velos-gateway-bench"};
+  std::vector<std::size_t> agents{2000, 10000};
+  int browsers = 4;
+  double seconds = 15.0, rate = 30.0;
+  bool page = false;
+  app.add_option("--agents", agents, "Crowd sizes, one case each (default 2000 10000)")->check(CLI::Range(1, 200000));
+  app.add_option("--browsers", browsers, "WebSocket clients (default 4)")->check(CLI::Range(1, 64));
+  app.add_option("--seconds", seconds, "Measured window of each case (default 15)")->check(CLI::Range(1.0, 600.0));
+  app.add_option("--rate", rate, "Ticks and frames per second (default 30)")->check(CLI::Range(1.0, 120.0));
+  app.add_flag("--page", page, "Also measure the page's frames per second in headless Chromium (tests/web/bench_page.mjs)");
+  return app::cli_main(app, argc, argv, [&] {
+    json all = json::array();
+    for (std::size_t n : agents) all.push_back(run_case(n, browsers, seconds, rate, page));
+    std::printf("%s\n", all.dump().c_str());
+    return 0;
+  });
+}
