@@ -18,7 +18,7 @@ packages=(
   # plots of the reports (PNG through cairo, SVG)
   gnuplot-nox
   # velos-gateway: HTTP + WebSocket (Boost.Beast, header-only) and TLS
-  libboost-dev libssl-dev
+  libboost-dev libssl-dev openssl
   # tests and benchmarks; the browser tests drive Debian's Chromium headless
   libgtest-dev libgmock-dev libbenchmark-dev chromium
 )

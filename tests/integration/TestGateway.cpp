@@ -265,3 +265,23 @@ TEST(Gateway, BadInputClosesThatBrowserWithAReasonAndNothingElse) {
   const auto stopped = g.stop_gateway();
   EXPECT_EQ(stopped.exit_code, 0) << stopped.err;
 }
+
+TEST(Gateway, ServesHttpsAndWssWithItsCertificate) {
+  const auto dir = velos::test::fresh_dir("gateway-tls");
+  const std::string cert = (dir / "cert.pem").string(), key = (dir / "key.pem").string();
+  const auto made = velos::test::run_process(
+      {"/usr/bin/openssl", "req", "-x509", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes", "-days", "2",
+       "-subj", "/CN=127.0.0.1", "-addext", "subjectAltName=IP:127.0.0.1", "-keyout", key, "-out", cert},
+      dir, 30s);
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  LiveGatewayOptions o = session_on(velos::test::domain::kGatewayRelay);
+  o.gateway_args = {"--tls-cert", cert, "--tls-key", key};
+  LiveGateway g("gateway-tls-live", o);
+  const auto [status, body] = velos::test::https_get(g.port(), "/api/scene?token=" + g.token("observer"), cert);
+  EXPECT_EQ(status, 200u);
+  EXPECT_EQ(json::parse(body)["name"], "ropax-deck5-session");
+  EXPECT_EQ(velos::test::https_get(g.port(), "/api/scene?token=wrong-token-0123456789", cert).first, 401u);
+  EXPECT_EQ(json::parse(velos::test::wss_first_message(g.port(), g.ws_target("crew"), cert))["type"], "welcome");
+  // Plain HTTP on the TLS port gets nothing.
+  EXPECT_THROW(velos::test::http_get(g.port(), "/api/scene?token=" + g.token("observer")), std::exception);
+}

@@ -63,7 +63,7 @@ LiveGateway::LiveGateway(const std::string& name, const LiveGatewayOptions& o) :
                                    "--invites", (dir_ / "invites.yaml").string(), "--wait", "30"};
   gateway.insert(gateway.end(), o.gateway_args.begin(), o.gateway_args.end());
   gateway_ = std::make_unique<Process>(gateway, dir_);
-  const std::regex listening(R"(listening on http://127\.0\.0\.1:(\d+))");
+  const std::regex listening(R"(listening on https?://127\.0\.0\.1:(\d+))");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(40);
   while (std::chrono::steady_clock::now() < deadline) {
     std::smatch m;

@@ -5,8 +5,11 @@
 #include <boost/asio/connect.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/core.hpp>
+#include <boost/asio/ssl.hpp>
 #include <boost/beast/http.hpp>
+#include <boost/beast/ssl.hpp>
 #include <boost/beast/websocket.hpp>
+#include <boost/beast/websocket/ssl.hpp>
 
 namespace velos::test {
 
@@ -105,6 +108,48 @@ std::pair<unsigned, std::string> http_get(std::uint16_t port, const std::string&
   boost::system::error_code ec;
   stream.socket().shutdown(tcp::socket::shutdown_both, ec);
   return {parser.get().result_int(), parser.get().body()};
+}
+
+namespace {
+
+using TlsStream = beast::ssl_stream<beast::tcp_stream>;
+
+std::unique_ptr<TlsStream> tls_connect(asio::io_context& io, asio::ssl::context& ctx, std::uint16_t port, const std::string& ca_file) {
+  ctx.load_verify_file(ca_file);
+  ctx.set_verify_mode(asio::ssl::verify_peer);
+  auto s = std::make_unique<TlsStream>(io, ctx);
+  s->set_verify_callback(asio::ssl::host_name_verification("127.0.0.1"));
+  beast::get_lowest_layer(*s).connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"), port));
+  beast::get_lowest_layer(*s).expires_after(std::chrono::seconds(10));
+  s->handshake(asio::ssl::stream_base::client);
+  return s;
+}
+
+}  // namespace
+
+std::pair<unsigned, std::string> https_get(std::uint16_t port, const std::string& target, const std::string& ca_file) {
+  asio::io_context io;
+  asio::ssl::context ctx(asio::ssl::context::tls_client);
+  auto s = tls_connect(io, ctx, port, ca_file);
+  http::request<http::empty_body> req{http::verb::get, target, 11};
+  req.set(http::field::host, "127.0.0.1");
+  http::write(*s, req);
+  beast::flat_buffer buffer;
+  http::response_parser<http::string_body> parser;
+  parser.body_limit(64 * 1024 * 1024);
+  http::read(*s, buffer, parser);
+  return {parser.get().result_int(), parser.get().body()};
+}
+
+std::string wss_first_message(std::uint16_t port, const std::string& target, const std::string& ca_file) {
+  asio::io_context io;
+  asio::ssl::context ctx(asio::ssl::context::tls_client);
+  auto s = tls_connect(io, ctx, port, ca_file);
+  websocket::stream<TlsStream&> ws(*s);
+  ws.handshake("127.0.0.1", target);
+  beast::flat_buffer buffer;
+  ws.read(buffer);
+  return beast::buffers_to_string(buffer.data());
 }
 
 }  // namespace velos::test

@@ -41,4 +41,9 @@ unsigned upgrade_status(std::uint16_t port, const std::string& target);
 /// An HTTP GET on 127.0.0.1:`port`: its status and body.
 std::pair<unsigned, std::string> http_get(std::uint16_t port, const std::string& target);
 
+/// Over TLS, trusting only `ca_file` and checking the certificate's name is 127.0.0.1: an HTTPS GET
+/// (status and body), and the first message of a WSS connection to `target`.
+std::pair<unsigned, std::string> https_get(std::uint16_t port, const std::string& target, const std::string& ca_file);
+std::string wss_first_message(std::uint16_t port, const std::string& target, const std::string& ca_file);
+
 }  // namespace velos::test
