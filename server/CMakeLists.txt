@@ -62,10 +62,11 @@ target_sources(velos_gateway PRIVATE
   gateway/Gateway.cpp
   gateway/Glb.cpp
   gateway/Invites.cpp
+  gateway/RecordingPlayer.cpp
   gateway/SceneAssets.cpp
   gateway/WebServer.cpp)
 target_include_directories(velos_gateway PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(velos_gateway PUBLIC velos_client velos_timeline Boost::headers OpenSSL::SSL
+target_link_libraries(velos_gateway PUBLIC velos_client velos_timeline velos_session Boost::headers OpenSSL::SSL
   PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 velos_warnings(velos_gateway)
 

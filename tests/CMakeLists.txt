@@ -127,6 +127,7 @@ target_compile_definitions(velos_test_web_support PRIVATE VELOS_SERVER="$<TARGET
 velos_warnings(velos_test_web_support)
 velos_test(test_gateway integration TIMEOUT 240 SOURCES integration/TestGateway.cpp
   LIBS velos_test_web_support SQLite::SQLite3 nlohmann_json::nlohmann_json)
+target_compile_definitions(test_gateway PRIVATE VELOS_GATEWAY="$<TARGET_FILE:velos-gateway>")
 add_dependencies(test_gateway velos-server velos-gateway)
 add_executable(velos-gateway-bench bench/BenchGateway.cpp)
 target_link_libraries(velos-gateway-bench PRIVATE velos_test_web_support velos_client CLI11::CLI11 nlohmann_json::nlohmann_json)

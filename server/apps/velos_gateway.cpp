@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "common/app/CliMain.hpp"
+#include "idl/transport/Names.hpp"
 #include "idl/transport/Participant.hpp"
 #include "server/gateway/Gateway.hpp"
 
@@ -26,7 +27,9 @@ struct Options {
   bool open{false};
   std::string web_root{VELOS_WEB_ROOT};
   std::string scene;
+  std::string recording;
   double wait{60.0};
+  bool print_links{false};
 };
 
 bool split_listen(const std::string& text, std::string& address, std::uint16_t& port) {
@@ -54,6 +57,7 @@ int serve(const Options& o) {
   g.invites = o.open ? gateway::Invites::open_to_observers() : gateway::Invites::load(o.invites);
   g.web_root = o.web_root;
   if (!o.scene.empty()) g.scene = o.scene;
+  if (!o.recording.empty()) g.recording = o.recording;
   g.wait_session = std::chrono::milliseconds(static_cast<long long>(o.wait * 1000));
   if (!std::filesystem::exists(g.web_root / "index.html"))
     std::fprintf(stderr, "velos-gateway: warning: no page in %s (build the target velos_web, or give --web-root)\n",
@@ -61,9 +65,17 @@ int serve(const Options& o) {
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  std::fprintf(stderr, "velos-gateway: waiting for the session on domain %u (%s)\n", o.domain, o.transport.c_str());
+  if (o.recording.empty())
+    std::fprintf(stderr, "velos-gateway: waiting for the session on domain %u (%s)\n", o.domain, o.transport.c_str());
+  else
+    std::fprintf(stderr, "velos-gateway: replaying %s\n", o.recording.c_str());
+  const gateway::Invites invites = g.invites;
   gateway::Gateway gw(std::move(g));
   std::fprintf(stderr, "velos-gateway: listening on %s\n", gw.url().c_str());
+  if (o.print_links)
+    for (const auto& inv : invites.list())
+      std::fprintf(stderr, "velos-gateway:   %s (%s): %s/?token=%s\n", inv.name.c_str(), transport::role_name(inv.role),
+                   gw.url().c_str(), inv.token.c_str());
   std::fflush(stderr);
   gw.run(g_stop);
   std::fprintf(stderr, "velos-gateway: stopped\n");
@@ -108,6 +120,11 @@ int main(int argc, char** argv) {
   invites->excludes(open);
   app.add_option("--web-root", o.web_root, "Folder of the bundled page (default: the build tree's client/web/dist)");
   app.add_option("--scene", o.scene, "The session's scene file, if its own path (SessionInfo.scene_file) is not on this host");
+  app.add_option("--recording", o.recording,
+                 "Serve this session recording (velos-server --record) instead of a live session: each browser replays it "
+                 "with a timeline; no DDS")
+      ->check(CLI::ExistingFile);
+  app.add_flag("--print-links", o.print_links, "Print each invited person's link (with their token) once listening");
   app.add_option("--wait", o.wait, "Give up if no session answers within this many s (default 60)")->check(CLI::Range(0.1, 86400.0));
   return app::cli_main(app, argc, argv, [&] {
     if (o.invites.empty() && !o.open) {

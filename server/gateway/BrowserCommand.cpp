@@ -94,6 +94,17 @@ BrowserCommand control(const json& j) {
   return c;
 }
 
+constexpr std::pair<const char*, ReplayCommand::Action> kReplayActions[] = {
+    {"play", ReplayCommand::Action::Play}, {"pause", ReplayCommand::Action::Pause}, {"seek", ReplayCommand::Action::Seek}};
+
+BrowserCommand replay(const json& j) {
+  ReplayCommand c;
+  c.action = named(kReplayActions, text(j, "action", true), "replay action");
+  c.t = number(j, "t", -1.0, 1e7, -1.0);
+  c.speed = number(j, "speed", 0.0, 100.0, 0.0);
+  return c;
+}
+
 BrowserCommand decode(const json& j) {
   if (!j.is_object()) throw Malformed{"not a JSON object"};
   const std::string type = text(j, "type", true);
@@ -102,13 +113,14 @@ BrowserCommand decode(const json& j) {
   if (type == "crew") return crew(j);
   if (type == "control") return control(j);
   if (type == "ping") return PingCommand{number(j, "t", -1e300, 1e300, 0.0)};
+  if (type == "replay") return replay(j);
   throw Malformed{"unknown type '" + type.substr(0, 32) + "'"};
 }
 
 }  // namespace
 
 const char* command_type(const BrowserCommand& c) {
-  static constexpr const char* kNames[] = {"move", "go", "crew", "control", "ping"};
+  static constexpr const char* kNames[] = {"move", "go", "crew", "control", "ping", "replay"};
   return kNames[c.index()];
 }
 
@@ -128,7 +140,8 @@ DecodedCommand decode_command(std::string_view text) {
   return out;
 }
 
-std::vector<std::string> commands_of(Role role) {
+std::vector<std::string> commands_of(Role role, bool replay) {
+  if (replay) return {"replay", "ping"};
   switch (role) {
     case Role::ROLE_DESIGNER: return {"move", "go", "crew", "control", "ping"};
     case Role::ROLE_CREW: return {"move", "go", "crew", "ping"};
@@ -138,8 +151,8 @@ std::vector<std::string> commands_of(Role role) {
   return {"ping"};
 }
 
-bool role_may(Role role, const BrowserCommand& c) {
-  const auto may = commands_of(role);
+bool role_may(Role role, const BrowserCommand& c, bool replay) {
+  const auto may = commands_of(role, replay);
   return std::find(may.begin(), may.end(), command_type(c)) != may.end();
 }
 

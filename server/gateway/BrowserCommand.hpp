@@ -31,10 +31,16 @@ struct ControlCommand {
 struct PingCommand {
   double t{0};
 };
+/// Only where the gateway serves a recording: where this browser is on its timeline.
+struct ReplayCommand {
+  enum class Action { Play, Pause, Seek } action{Action::Play};
+  double t{-1};       ///< s on the timeline; < 0: where it is
+  double speed{0};    ///< > 0: play at this speed
+};
 
-using BrowserCommand = std::variant<MoveCommand, GoCommand, CrewCommand, ControlCommand, PingCommand>;
+using BrowserCommand = std::variant<MoveCommand, GoCommand, CrewCommand, ControlCommand, PingCommand, ReplayCommand>;
 
-/// The message's `type` as the protocol names it: "move", "go", "crew", "control", "ping".
+/// The message's `type` as the protocol names it: "move", "go", "crew", "control", "ping", "replay".
 const char* command_type(const BrowserCommand& c);
 
 struct DecodedCommand {
@@ -46,8 +52,9 @@ struct DecodedCommand {
 /// Decodes one text message. Every number must be finite and within what the wire can carry.
 DecodedCommand decode_command(std::string_view text);
 
-/// The message types `role` may send (the page shows its controls from it).
-std::vector<std::string> commands_of(Role role);
-bool role_may(Role role, const BrowserCommand& c);
+/// The message types `role` may send (the page shows its controls from it): in a live session by
+/// role; in a replay, only "replay" and "ping", for everyone.
+std::vector<std::string> commands_of(Role role, bool replay = false);
+bool role_may(Role role, const BrowserCommand& c, bool replay = false);
 
 }  // namespace velos::gateway

@@ -97,10 +97,15 @@ std::string groups_message(std::uint64_t seed, const std::vector<std::uint16_t>&
   return dump({{"type", "groups"}, {"seed", seed}, {"of_agent", of_agent}});
 }
 
-std::string welcome_message(const std::string& name, Role role, bool replay) {
-  return dump({{"type", "welcome"}, {"name", name}, {"role", transport::role_name(role)}, {"may", commands_of(role)},
-               {"replay", replay}});
+std::string welcome_message(const std::string& name, Role role, double replay_duration) {
+  const bool replay = replay_duration >= 0;
+  json j{{"type", "welcome"}, {"name", name}, {"role", transport::role_name(role)}, {"may", commands_of(role, replay)},
+         {"replay", replay}};
+  if (replay) j["duration"] = replay_duration;
+  return dump(j);
 }
+
+std::string replay_seek_message(double t) { return dump({{"type", "replay_seek"}, {"t", t}}); }
 
 std::string joined_message(std::uint32_t participant, std::int32_t avatar) {
   return dump({{"type", "joined"}, {"participant", participant}, {"avatar", avatar}});

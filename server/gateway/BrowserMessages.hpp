@@ -31,7 +31,10 @@ std::string session_message(const SessionInfo& info);
 std::string ship_message(const ShipState& ship);
 std::string event_message(const Event& event);
 std::string groups_message(std::uint64_t seed, const std::vector<std::uint16_t>& of_agent);
-std::string welcome_message(const std::string& name, Role role, bool replay);
+/// `replay_duration` < 0: a live session; else a recording of that many s.
+std::string welcome_message(const std::string& name, Role role, double replay_duration);
+/// In a replay: this browser's cursor moved back, or jumped; what it saw is to be forgotten.
+std::string replay_seek_message(double t);
 std::string joined_message(std::uint32_t participant, std::int32_t avatar);
 std::string join_failed_message(const std::string& why);
 std::string refused_message(const std::string& request, const std::string& why);

@@ -56,21 +56,31 @@ auto share(std::string s) { return std::make_shared<const std::string>(std::move
 
 }  // namespace
 
-Gateway::Gateway(GatewayOptions options)
-    : options_(std::move(options)), participant_(options_.session), view_(participant_), poll_timer_(io_) {
-  const bool answered = transport::wait_until([&] { view_.poll(); return view_.session().has_value(); }, options_.wait_session);
-  if (!answered)
-    throw std::runtime_error("no session answered on domain " + std::to_string(options_.session.domain) + " within " +
-                             std::to_string(options_.wait_session.count() / 1000) + " s (is velos-server running there?)");
-  const SessionInfo& info = *view_.session();
+Gateway::Gateway(GatewayOptions options) : options_(std::move(options)), poll_timer_(io_) {
   std::filesystem::path scene_file;
+  std::string case_name;
+  if (options_.recording) {
+    player_ = std::make_unique<RecordingPlayer>(*options_.recording);
+    scene_file = player_->reader().meta("scene_file");
+    case_name = player_->reader().meta().count("case") ? player_->reader().meta("case") : "";
+    groups_seed_ = std::stoull(player_->reader().meta("seed"));
+  } else {
+    participant_ = std::make_unique<transport::Participant>(options_.session);
+    view_ = std::make_unique<client::SessionView>(*participant_);
+    const bool answered = transport::wait_until([&] { view_->poll(); return view_->session().has_value(); }, options_.wait_session);
+    if (!answered)
+      throw std::runtime_error("no session answered on domain " + std::to_string(options_.session.domain) + " within " +
+                               std::to_string(options_.wait_session.count() / 1000) + " s (is velos-server running there?)");
+    scene_file = view_->session()->scene_file();
+    case_name = view_->session()->scene_case();
+    groups_seed_ = view_->session()->seed();
+  }
   if (options_.scene) scene_file = *options_.scene;
-  else if (!info.scene_file().empty() && std::filesystem::exists(info.scene_file())) scene_file = info.scene_file();
-  else
-    throw std::runtime_error("the session's scene " + info.scene() + " (" + info.scene_file() +
-                             ") is not on this host: give --scene");
-  assets_ = make_scene_assets(scene_file, info.scene_case());
-  session_changed(info);
+  else if (scene_file.empty() || !std::filesystem::exists(scene_file))
+    throw std::runtime_error("the scene (" + scene_file.string() + ") is not on this host: give --scene");
+  assets_ = make_scene_assets(scene_file, case_name);
+  groups_ = agent_groups(assets_.scene, groups_seed_);
+  groups_message_ = share(groups_message(groups_seed_, groups_));
   web_ = std::make_unique<WebServer>(io_, *this, options_.web);
 }
 
@@ -112,7 +122,7 @@ void Gateway::broadcast_text(const std::string& text) {
 }
 
 void Gateway::session_changed(const SessionInfo& info) {
-  if (!groups_message_ || info.seed() != groups_seed_) {
+  if (info.seed() != groups_seed_) {
     groups_seed_ = info.seed();
     groups_ = agent_groups(assets_.scene, groups_seed_);
     groups_message_ = share(groups_message(groups_seed_, groups_));
@@ -121,18 +131,27 @@ void Gateway::session_changed(const SessionInfo& info) {
 }
 
 void Gateway::poll() {
-  view_.on_event = [this](const Event& e) {
+  const auto now = std::chrono::steady_clock::now();
+  const double elapsed = last_poll_ == std::chrono::steady_clock::time_point{} ? 0.0 : std::chrono::duration<double>(now - last_poll_).count();
+  last_poll_ = now;
+  if (replaying()) poll_replay(elapsed);
+  else poll_live();
+}
+
+void Gateway::poll_live() {
+  client::SessionView& view = *view_;
+  view.on_event = [this](const Event& e) {
     const auto text = share(event_message(e));
     for (auto& [id, b] : browsers_) {
       if (b.seat && e.kind() == EventKind::EVENT_REJECTED && b.seat->is_mine(e)) b.seat->rejected(e.detail());
       b.link->send_text(text);
     }
   };
-  view_.on_ship = [this](const ShipState& s) { ship_ = s; };
-  view_.poll();
+  view.on_ship = [this](const ShipState& s) { ship_ = s; };
+  view.poll();
   const auto now = BrowserSeat::Clock::now();
-  if (view_.session()) {
-    const SessionInfo& info = *view_.session();
+  if (view.session()) {
+    const SessionInfo& info = *view.session();
     std::string session = session_message(info);
     if (session != last_session_) {
       session_changed(info);
@@ -149,18 +168,64 @@ void Gateway::poll() {
       }
     }
   }
-  if (view_.frames_received() != frames_seen_ && view_.frame()) {
-    frames_seen_ = view_.frames_received();
-    const auto frame = share(encode_frame(*view_.frame(), assets_.quantiser, assets_.deck_index));
+  if (view.frames_received() != frames_seen_ && view.frame()) {
+    frames_seen_ = view.frames_received();
+    const auto frame = share(encode_frame(*view.frame(), assets_.quantiser, assets_.deck_index));
     std::shared_ptr<const std::string> ship = ship_ ? share(ship_message(*ship_)) : nullptr;
     for (auto& [id, b] : browsers_) {
       b.link->offer(BrowserLink::Slot::Frame, frame);
       if (ship) b.link->offer(BrowserLink::Slot::Ship, ship);
     }
   }
-  const std::uint64_t tick = view_.frame() ? view_.frame()->tick : 0;
+  const std::uint64_t tick = view.frame() ? view.frame()->tick : 0;
   for (auto& [id, b] : browsers_)
     if (b.seat) b.seat->heartbeat(tick);
+}
+
+void Gateway::poll_replay(double elapsed) {
+  for (auto& [id, b] : browsers_) {
+    ReplayCursor& c = b.cursor;
+    if (!c.playing) continue;
+    const double before = c.t;
+    c.t = std::min(player_->duration(), c.t + elapsed * c.speed);
+    for (const auto& e : player_->events_between(before, c.t)) b.link->send_text(share(e));
+    if (c.t >= player_->duration()) c.playing = false;
+    show_replay(b);
+  }
+}
+
+void Gateway::show_replay(Browser& b) {
+  const std::size_t i = player_->index_at(b.cursor.t);
+  if (i == b.cursor.shown && b.cursor.playing) return;
+  b.cursor.shown = i;
+  const client::WholeFrame f = player_->frame(i);
+  b.link->offer(BrowserLink::Slot::Frame, share(encode_frame(f, assets_.quantiser, assets_.deck_index)));
+  b.link->offer(BrowserLink::Slot::Session, share(player_->session_message(i, f, b.cursor.playing)));
+  if (const std::string ship = player_->ship_message(i); !ship.empty()) b.link->offer(BrowserLink::Slot::Ship, share(ship));
+}
+
+void Gateway::replay_command(Browser& b, const ReplayCommand& c) {
+  ReplayCursor& cur = b.cursor;
+  if (c.speed > 0) cur.speed = c.speed;
+  if (c.t >= 0 && c.t != cur.t) {
+    const double to = std::min(c.t, player_->duration());
+    // Forward: what happened on the way; back: start over, then everything up to there.
+    double from = cur.t;
+    if (to < cur.t) {
+      b.link->send_text(share(replay_seek_message(to)));
+      from = -1.0;
+    }
+    for (const auto& e : player_->events_between(from, to)) b.link->send_text(share(e));
+    cur.t = to;
+  }
+  cur.playing = c.action == ReplayCommand::Action::Play ? true : c.action == ReplayCommand::Action::Pause ? false : cur.playing;
+  if (c.action == ReplayCommand::Action::Play && cur.t >= player_->duration()) {  // play at the end: from the start
+    b.link->send_text(share(replay_seek_message(0)));
+    cur.t = 0;
+    for (const auto& e : player_->events_between(-1.0, 0)) b.link->send_text(share(e));
+  }
+  cur.shown = static_cast<std::size_t>(-1);
+  show_replay(b);
 }
 
 HttpAnswer Gateway::file(const std::string& name) const {
@@ -191,16 +256,22 @@ std::optional<Invite> Gateway::admit(const std::string& target) {
 }
 
 void Gateway::opened(const std::shared_ptr<BrowserLink>& link, const Invite& who) {
-  Browser b{link, nullptr, who};
-  link->send_text(share(welcome_message(who.name, who.role, false)));
-  if (groups_message_) link->send_text(groups_message_);
+  Browser b{link, nullptr, who, {}};
+  link->send_text(share(welcome_message(who.name, who.role, replaying() ? player_->duration() : -1.0)));
+  link->send_text(groups_message_);
+  std::fprintf(stderr, "velos-gateway: %s (%s) connected\n", who.name.c_str(), transport::role_name(who.role));
+  if (replaying()) {
+    for (const auto& e : player_->events_between(-1.0, 0.0)) link->send_text(share(e));
+    auto& added = browsers_.emplace(link->id(), std::move(b)).first->second;
+    show_replay(added);
+    return;
+  }
   if (!last_session_.empty()) link->offer(BrowserLink::Slot::Session, share(last_session_));
   try {
     b.seat = std::make_unique<BrowserSeat>(options_.session, who);
   } catch (const std::exception& e) {
     link->send_text(share(join_failed_message(std::string("the gateway could not join: ") + e.what())));
   }
-  std::fprintf(stderr, "velos-gateway: %s (%s) connected\n", who.name.c_str(), transport::role_name(who.role));
   browsers_.emplace(link->id(), std::move(b));
 }
 
@@ -214,12 +285,19 @@ void Gateway::message(BrowserLink& link, const std::string& text) {
     return;
   }
   const char* type = command_type(d.command);
-  if (!role_may(b.who.role, d.command)) {
-    link.send_text(share(refused_message(type, std::string("a ") + transport::role_name(b.who.role) + " may not send " + type)));
+  if (!role_may(b.who.role, d.command, replaying())) {
+    const std::string why = replaying() ? std::string("this is a recording: ") + type + " does nothing here"
+                                        : std::string("a ") + transport::role_name(b.who.role) + " may not send " + type;
+    link.send_text(share(refused_message(type, why)));
     return;
   }
   if (const auto* ping = std::get_if<PingCommand>(&d.command)) {
-    link.send_text(share(pong_message(ping->t, view_.frame() ? view_.frame()->tick : 0)));
+    const std::uint64_t tick = view_ && view_->frame() ? view_->frame()->tick : 0;
+    link.send_text(share(pong_message(ping->t, tick)));
+    return;
+  }
+  if (const auto* replay = std::get_if<ReplayCommand>(&d.command)) {
+    replay_command(b, *replay);
     return;
   }
   const std::string why = b.seat ? b.seat->send(d.command) : "not in the session";

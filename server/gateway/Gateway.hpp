@@ -18,6 +18,7 @@
 #include "idl/transport/Participant.hpp"
 #include "server/gateway/BrowserSeat.hpp"
 #include "server/gateway/Invites.hpp"
+#include "server/gateway/RecordingPlayer.hpp"
 #include "server/gateway/SceneAssets.hpp"
 #include "server/gateway/SeatRetirer.hpp"
 #include "server/gateway/WebServer.hpp"
@@ -29,14 +30,17 @@ struct GatewayOptions {
   WebServerOptions web;
   Invites invites;
   std::filesystem::path web_root;  ///< the bundled page (index.html, app.js, style.css)
-  std::optional<std::filesystem::path> scene;  ///< instead of the session's own scene file
+  std::optional<std::filesystem::path> scene;  ///< instead of the session's (or recording's) own scene file
+  /// Serve this session recording instead of a live session: every browser replays it on its own
+  /// timeline, and nothing goes to DDS.
+  std::optional<std::filesystem::path> recording;
   std::chrono::milliseconds wait_session{std::chrono::seconds(60)};
 };
 
 class Gateway final : public Hub {
  public:
-  /// Waits for the session (throws std::runtime_error if none answers in time), loads its scene
-  /// (scene::InputError if it does not load), and listens.
+  /// Waits for the session (throws std::runtime_error if none answers in time) or opens the
+  /// recording, loads its scene (scene::InputError if it does not load), and listens.
   explicit Gateway(GatewayOptions options);
   ~Gateway() override;
 
@@ -54,11 +58,17 @@ class Gateway final : public Hub {
  private:
   struct Browser {
     std::shared_ptr<BrowserLink> link;
-    std::unique_ptr<BrowserSeat> seat;
+    std::unique_ptr<BrowserSeat> seat;  ///< live sessions
     Invite who;
+    ReplayCursor cursor;                ///< replays
   };
 
   void poll();
+  void poll_live();
+  void poll_replay(double elapsed);
+  void show_replay(Browser& b);
+  void replay_command(Browser& b, const ReplayCommand& c);
+  [[nodiscard]] bool replaying() const { return player_ != nullptr; }
   void schedule_poll();
   void broadcast_text(const std::string& text);
   void session_changed(const SessionInfo& info);
@@ -66,8 +76,10 @@ class Gateway final : public Hub {
 
   GatewayOptions options_;
   boost::asio::io_context io_;
-  transport::Participant participant_;
-  client::SessionView view_;
+  std::unique_ptr<transport::Participant> participant_;  // live sessions
+  std::unique_ptr<client::SessionView> view_;
+  std::unique_ptr<RecordingPlayer> player_;              // replays
+  std::chrono::steady_clock::time_point last_poll_{};
   SceneAssets assets_;
   std::vector<std::uint16_t> groups_;
   std::uint64_t groups_seed_{0};

@@ -27,7 +27,7 @@ class Invites {
   /// The invite of `token`, if it is one. The comparison does not stop at the first differing
   /// character, so that the time it takes does not tell how much of a guess was right.
   [[nodiscard]] std::optional<Invite> find(std::string_view token) const;
-  [[nodiscard]] std::size_t size() const { return list_.size(); }
+  [[nodiscard]] const std::vector<Invite>& list() const { return list_; }
   [[nodiscard]] bool open() const { return open_; }
 
  private:

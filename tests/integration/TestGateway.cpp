@@ -87,7 +87,7 @@ std::vector<std::string> column(const std::filesystem::path& db_file, const std:
 }  // namespace
 
 TEST(Gateway, RefusesEveryRequestWithoutAValidToken) {
-  LiveGateway g("gateway-tokens", session_on(velos::test::domain::kGatewayRelay));
+  LiveGateway g("gateway-tokens", session_on(velos::test::domain::kGatewayTokens));
   EXPECT_EQ(velos::test::http_get(g.port(), "/api/scene").first, 401u);
   EXPECT_EQ(velos::test::http_get(g.port(), "/api/scene?token=not-an-invitation-token").first, 401u);
   EXPECT_EQ(velos::test::http_get(g.port(), "/api/decks.glb?token=").first, 401u);
@@ -274,7 +274,7 @@ TEST(Gateway, ServesHttpsAndWssWithItsCertificate) {
        "-subj", "/CN=127.0.0.1", "-addext", "subjectAltName=IP:127.0.0.1", "-keyout", key, "-out", cert},
       dir, 30s);
   ASSERT_EQ(made.exit_code, 0) << made.err;
-  LiveGatewayOptions o = session_on(velos::test::domain::kGatewayRelay);
+  LiveGatewayOptions o = session_on(velos::test::domain::kGatewayTls);
   o.gateway_args = {"--tls-cert", cert, "--tls-key", key};
   LiveGateway g("gateway-tls-live", o);
   const auto [status, body] = velos::test::https_get(g.port(), "/api/scene?token=" + g.token("observer"), cert);
@@ -284,4 +284,52 @@ TEST(Gateway, ServesHttpsAndWssWithItsCertificate) {
   EXPECT_EQ(json::parse(velos::test::wss_first_message(g.port(), g.ws_target("crew"), cert))["type"], "welcome");
   // Plain HTTP on the TLS port gets nothing.
   EXPECT_THROW(velos::test::http_get(g.port(), "/api/scene?token=" + g.token("observer")), std::exception);
+}
+
+TEST(Gateway, ReplaysARecordingOnEachBrowsersOwnTimeline) {
+  std::filesystem::path recording;
+  std::filesystem::path invites;
+  {
+    LiveGateway live("gateway-replay-source", session_on(velos::test::domain::kGatewayReplay));
+    WebSocketClient crew(live.port(), live.ws_target("crew"));
+    ASSERT_EQ(joined(crew)["type"], "joined");
+    crew.send_text(R"({"type":"crew","action":"open_door","name":"D3"})");
+    ASSERT_TRUE(read_until(crew, [&](const auto& m) { return is_type(m, "event") && text_of(m)["kind"] == "door_opened"; }, 5s));
+    while (next_frame(crew).sim_time < 3.0) {
+    }
+    live.stop_server();
+    recording = live.recording();  // the files stay when the session ends
+    invites = live.dir() / "invites.yaml";
+  }
+  const auto dir = velos::test::fresh_dir("gateway-replay");
+  velos::test::Process gateway({VELOS_GATEWAY, "--recording", recording.string(), "--listen", "127.0.0.1:0", "--invites", invites.string()}, dir);
+  const std::uint16_t port = velos::test::wait_until_listening(gateway);
+  WebSocketClient c(port, "/ws?token=observer-token-for-the-tests-0123456789");
+  const auto welcome = c.read(5s);
+  ASSERT_TRUE(welcome && is_type(*welcome, "welcome"));
+  const json w = text_of(*welcome);
+  EXPECT_EQ(w["replay"], true);
+  EXPECT_EQ(w["may"], json::array({"replay", "ping"}));
+  const double duration = w["duration"].get<double>();
+  EXPECT_GT(duration, 2.9);
+
+  // It plays from the start, and the door opens when it opened.
+  const BrowserFrame first = next_frame(c);
+  EXPECT_LT(first.sim_time, 1.0);
+  c.send_text(R"({"type":"replay","action":"seek","t":1e6})");
+  ASSERT_TRUE(read_until(c, [&](const auto& m) { return is_type(m, "event") && text_of(m)["kind"] == "door_opened"; }, 5s));
+  // Paused, it stays where it is; seeking back says so, then shows that moment.
+  c.send_text(R"({"type":"replay","action":"pause","t":0.5})");
+  ASSERT_TRUE(read_until(c, [&](const auto& m) { return is_type(m, "replay_seek"); }, 5s));
+  const BrowserFrame at = next_frame(c);
+  EXPECT_NEAR(at.sim_time, 0.5, 0.051);
+  EXPECT_FALSE(read_until(c, [&](const auto& m) { return m.binary; }, 500ms)) << "frames came while paused";
+  // Live inputs mean nothing in a recording.
+  WebSocketClient d(port, "/ws?token=designer-token-for-the-tests-0123456789");
+  d.send_text(R"({"type":"control","kind":"pause"})");
+  json refused;
+  ASSERT_TRUE(read_until(d, [&](const auto& m) { return is_type(m, "refused") && (refused = text_of(m), true); }, 5s));
+  EXPECT_NE(refused["why"].get<std::string>().find("recording"), std::string::npos);
+  gateway.terminate();
+  EXPECT_EQ(gateway.wait(20s).exit_code, 0);
 }

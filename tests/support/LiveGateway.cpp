@@ -63,18 +63,19 @@ LiveGateway::LiveGateway(const std::string& name, const LiveGatewayOptions& o) :
                                    "--invites", (dir_ / "invites.yaml").string(), "--wait", "30"};
   gateway.insert(gateway.end(), o.gateway_args.begin(), o.gateway_args.end());
   gateway_ = std::make_unique<Process>(gateway, dir_);
+  port_ = wait_until_listening(*gateway_);
+}
+
+std::uint16_t wait_until_listening(const Process& gateway) {
   const std::regex listening(R"(listening on https?://127\.0\.0\.1:(\d+))");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(40);
   while (std::chrono::steady_clock::now() < deadline) {
     std::smatch m;
-    const std::string err = gateway_->err_so_far();
-    if (std::regex_search(err, m, listening)) {
-      port_ = static_cast<std::uint16_t>(std::stoi(m[1]));
-      return;
-    }
+    const std::string err = gateway.err_so_far();
+    if (std::regex_search(err, m, listening)) return static_cast<std::uint16_t>(std::stoi(m[1]));
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  throw std::runtime_error("velos-gateway did not listen within 40 s: " + gateway_->err_so_far());
+  throw std::runtime_error("velos-gateway did not listen within 40 s: " + gateway.err_so_far());
 }
 
 LiveGateway::~LiveGateway() {

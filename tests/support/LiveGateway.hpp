@@ -39,6 +39,10 @@ struct BrowserFrame {
 /// Decodes a binary frame; throws std::runtime_error if it is not one (wrong magic or size).
 BrowserFrame decode_browser_frame(const std::string& data);
 
+/// Waits (up to 40 s) for a velos-gateway to print where it listens; its port. Throws with its
+/// stderr if it does not.
+std::uint16_t wait_until_listening(const Process& gateway);
+
 class LiveGateway {
  public:
   LiveGateway(const std::string& name, const LiveGatewayOptions& options);
