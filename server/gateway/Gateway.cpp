@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/scene/SceneError.hpp"
 #include "server/gateway/BrowserCommand.hpp"
 #include "server/gateway/BrowserMessages.hpp"
 #include "idl/transport/Names.hpp"
@@ -60,7 +61,11 @@ Gateway::Gateway(GatewayOptions options) : options_(std::move(options)), poll_ti
   std::filesystem::path scene_file;
   std::string case_name;
   if (options_.recording) {
-    player_ = std::make_unique<RecordingPlayer>(*options_.recording);
+    try {
+      player_ = std::make_unique<RecordingPlayer>(*options_.recording);
+    } catch (const std::runtime_error& e) {
+      throw scene::InputError(options_.recording->string(), 0, 0, e.what(), "a session recording (velos-server --record)");
+    }
     scene_file = player_->reader().meta("scene_file");
     case_name = player_->reader().meta().count("case") ? player_->reader().meta("case") : "";
     groups_seed_ = std::stoull(player_->reader().meta("seed"));

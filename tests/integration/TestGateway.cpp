@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <fstream>
+
 #include <nlohmann/json.hpp>
 
 #include "tests/support/DomainIds.hpp"
@@ -332,4 +334,30 @@ TEST(Gateway, ReplaysARecordingOnEachBrowsersOwnTimeline) {
   EXPECT_NE(refused["why"].get<std::string>().find("recording"), std::string::npos);
   gateway.terminate();
   EXPECT_EQ(gateway.wait(20s).exit_code, 0);
+}
+
+TEST(Gateway, BadArgumentsAndFilesExitTwoSayingWhere) {
+  const auto dir = velos::test::fresh_dir("gateway-cli");
+  const auto run = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), VELOS_GATEWAY);
+    return velos::test::run_process(args, dir, 30s);
+  };
+  {
+    std::ofstream(dir / "bad.yaml") << "invites:\n  - {token: short, name: A, role: crew}\n";
+    const auto r = run({"--invites", (dir / "bad.yaml").string()});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("bad.yaml:2:"), std::string::npos) << r.err;
+  }
+  {
+    std::ofstream(dir / "not-a-recording.sqlite") << "hello";
+    const auto r = run({"--open", "--recording", (dir / "not-a-recording.sqlite").string()});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("not-a-recording.sqlite"), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(run({}).exit_code, 2) << "neither --invites nor --open";
+  EXPECT_EQ(run({"--open", "--listen", "localhost"}).exit_code, 2);
+  EXPECT_EQ(run({"--open", "--tls-cert", (dir / "bad.yaml").string()}).exit_code, 2) << "a certificate without its key";
+  const auto help = run({"--help"});
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("--invites"), std::string::npos);
 }
