@@ -72,6 +72,17 @@ Gateway::Gateway(GatewayOptions options) : options_(std::move(options)), poll_ti
   } else {
     participant_ = std::make_unique<transport::Participant>(options_.session);
     view_ = std::make_unique<client::SessionView>(*participant_);
+    // From the first poll on: the events the server keeps for late joiners come then.
+    view_->on_event = [this](const Event& e) {
+      const auto text = share(event_message(e));
+      history_.push_back(text);
+      if (history_.size() > kEventHistory) history_.pop_front();
+      for (auto& [id, b] : browsers_) {
+        if (b.seat && e.kind() == EventKind::EVENT_REJECTED && b.seat->is_mine(e)) b.seat->rejected(e.detail());
+        b.link->send_text(text);
+      }
+    };
+    view_->on_ship = [this](const ShipState& s) { ship_ = s; };
     const bool answered = transport::wait_until([&] { view_->poll(); return view_->session().has_value(); }, options_.wait_session);
     if (!answered)
       throw std::runtime_error("no session answered on domain " + std::to_string(options_.session.domain) + " within " +
@@ -145,14 +156,6 @@ void Gateway::poll() {
 
 void Gateway::poll_live() {
   client::SessionView& view = *view_;
-  view.on_event = [this](const Event& e) {
-    const auto text = share(event_message(e));
-    for (auto& [id, b] : browsers_) {
-      if (b.seat && e.kind() == EventKind::EVENT_REJECTED && b.seat->is_mine(e)) b.seat->rejected(e.detail());
-      b.link->send_text(text);
-    }
-  };
-  view.on_ship = [this](const ShipState& s) { ship_ = s; };
   view.poll();
   const auto now = BrowserSeat::Clock::now();
   if (view.session()) {
@@ -272,6 +275,7 @@ void Gateway::opened(const std::shared_ptr<BrowserLink>& link, const Invite& who
     return;
   }
   if (!last_session_.empty()) link->offer(BrowserLink::Slot::Session, share(last_session_));
+  link->send_history({history_.begin(), history_.end()});
   try {
     b.seat = std::make_unique<BrowserSeat>(options_.session, who);
   } catch (const std::exception& e) {

@@ -4,6 +4,7 @@
 /// own participant (BrowserSeat); it decides nothing about the simulation (docs/web-client.md).
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -92,6 +93,10 @@ class Gateway final : public Hub {
   std::uint64_t frames_seen_{0};
   std::string last_session_;
   std::optional<ShipState> ship_;
+  /// The session's events so far (the newest kEventHistory), for browsers that come later: the
+  /// doors open and areas blocked before they came are in them.
+  static constexpr std::size_t kEventHistory = 2048;
+  std::deque<std::shared_ptr<const std::string>> history_;
 };
 
 }  // namespace velos::gateway

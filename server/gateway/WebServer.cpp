@@ -82,11 +82,18 @@ class WebSocketLink : public BrowserLink, public std::enable_shared_from_this<We
 
   void send_text(std::shared_ptr<const std::string> text) override {
     if (closing_) return;
-    if (texts_.size() >= kMaxQueuedTexts) {
+    if (texts_.size() >= kMaxQueuedTexts + history_left_) {
       close(CloseCode::Policy, "too slow: " + std::to_string(kMaxQueuedTexts) + " messages wait to be read");
       return;
     }
     texts_.push_back(std::move(text));
+    wake_.cancel();
+  }
+
+  void send_history(const std::vector<std::shared_ptr<const std::string>>& texts) override {
+    if (closing_) return;
+    texts_.insert(texts_.end(), texts.begin(), texts.end());
+    history_left_ += texts.size();
     wake_.cancel();
   }
 
@@ -143,6 +150,7 @@ class WebSocketLink : public BrowserLink, public std::enable_shared_from_this<We
     if (!texts_.empty()) {
       auto m = std::move(texts_.front());
       texts_.pop_front();
+      if (history_left_ > 0) --history_left_;
       return m;
     }
     for (int s = 0; s < 3; ++s)
@@ -185,6 +193,7 @@ class WebSocketLink : public BrowserLink, public std::enable_shared_from_this<We
   std::uint64_t id_;
   RateLimit limit_;
   std::deque<std::shared_ptr<const std::string>> texts_;
+  std::size_t history_left_{0};  // of texts_, how many are history (not bounded)
   std::shared_ptr<const std::string> slots_[3];
   bool closing_{false}, done_{false};
   websocket::close_reason close_reason_;

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <boost/asio/io_context.hpp>
 
@@ -35,6 +36,9 @@ class BrowserLink {
   virtual ~BrowserLink() = default;
   [[nodiscard]] virtual std::uint64_t id() const = 0;
   virtual void send_text(std::shared_ptr<const std::string> text) = 0;
+  /// Queues what happened before this browser came (the session's events so far), outside the
+  /// bound on waiting messages.
+  virtual void send_history(const std::vector<std::shared_ptr<const std::string>>& texts) = 0;
   enum class Slot { Session, Ship, Frame };
   /// Replaces what waits in `slot` (Frame: binary, the others: text).
   virtual void offer(Slot slot, std::shared_ptr<const std::string> message) = 0;

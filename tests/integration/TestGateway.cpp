@@ -201,6 +201,12 @@ TEST(Gateway, EachRoleDoesWhatItMayAndNoMore) {
     return is_type(m, "event") && text_of(m)["kind"] == "door_opened" && text_of(m)["subject"] == "D3";
   }, 5s));
 
+  // Who comes later hears of it too (the page's doors are right from the start).
+  WebSocketClient late(g.port(), g.ws_target("observer"));
+  EXPECT_TRUE(read_until(late, [&](const auto& m) {
+    return is_type(m, "event") && text_of(m)["kind"] == "door_opened" && text_of(m)["subject"] == "D3";
+  }, 5s));
+
   // The designer pauses: the tick stops.
   designer.send_text(R"({"type":"control","kind":"pause"})");
   ASSERT_TRUE(read_until(designer, [&](const auto& m) { return is_type(m, "session") && text_of(m)["status"] == "paused"; }, 5s));
