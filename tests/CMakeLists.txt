@@ -119,7 +119,7 @@ add_dependencies(test_verify velos-sim test_verification test_motion_validity)
 add_subdirectory(web)
 
 # velos-gateway between a real server and WebSocket clients (Boost.Beast).
-add_library(velos_test_web_support STATIC support/WebSocketClient.cpp support/LiveGateway.cpp)
+add_library(velos_test_web_support STATIC support/WebSocketClient.cpp support/LiveGateway.cpp support/OpenDeckScene.cpp)
 target_include_directories(velos_test_web_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(velos_test_web_support PUBLIC velos_test_support Boost::headers OpenSSL::SSL Threads::Threads)
 target_compile_definitions(velos_test_web_support PRIVATE VELOS_SERVER="$<TARGET_FILE:velos-server>"

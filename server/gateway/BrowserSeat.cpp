@@ -27,6 +27,10 @@ BrowserSeat::Change BrowserSeat::update(const SessionInfo& info, Clock::time_poi
   const bool was = joined();
   for (const auto& p : info.participants())
     if (p.client() == inputs_.key()) inputs_.set_identity(p.id(), p.avatar());
+  if (joined() && !waiting_.empty() && inputs_.wait_for_server(std::chrono::milliseconds(0))) {
+    for (const auto& c : waiting_) write(c);
+    waiting_.clear();
+  }
   if (!was && joined()) {
     reported_ = true;
     return Change::Joined;
@@ -40,9 +44,17 @@ BrowserSeat::Change BrowserSeat::update(const SessionInfo& info, Clock::time_poi
 }
 
 std::string BrowserSeat::send(const BrowserCommand& command) {
-  if (!joined()) return "not in the session yet";
-  if (!inputs_.wait_for_server(std::chrono::milliseconds(0))) return "the server's input readers have not matched yet";
-  const bool ok = std::visit(
+  if (!failure_.empty()) return "not in the session: " + failure_;
+  if (!joined() || !waiting_.empty() || !inputs_.wait_for_server(std::chrono::milliseconds(0))) {
+    if (waiting_.size() >= kMaxWaiting) return "not in the session yet, and already " + std::to_string(kMaxWaiting) + " inputs wait";
+    waiting_.push_back(command);
+    return {};
+  }
+  return write(command) ? std::string() : "DDS could not write it";
+}
+
+bool BrowserSeat::write(const BrowserCommand& command) {
+  return std::visit(
       [&](const auto& c) -> bool {
         using T = std::decay_t<decltype(c)>;
         if constexpr (std::is_same_v<T, MoveCommand>) return inputs_.move(c.vx, c.vy);
@@ -52,7 +64,6 @@ std::string BrowserSeat::send(const BrowserCommand& command) {
         else return true;
       },
       command);
-  return ok ? std::string() : "DDS could not write it";
 }
 
 }  // namespace velos::gateway

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <velos.h>
 
@@ -38,9 +39,16 @@ class BrowserSeat {
     return e.client() == inputs_.key() || (joined() && e.participant() == inputs_.participant_id());
   }
 
-  /// Writes `command` as this person's input. Empty if written, else why not.
+  /// Writes `command` as this person's input, or keeps it (at most kMaxWaiting) until the server's
+  /// input readers have matched this participant's writers. Empty if written or kept, else why not.
   std::string send(const BrowserCommand& command);
+  static constexpr std::size_t kMaxWaiting = 64;
   void heartbeat(std::uint64_t last_tick) { inputs_.heartbeat(last_tick); }
+
+ private:
+  bool write(const BrowserCommand& command);
+
+ public:
 
   [[nodiscard]] bool joined() const { return inputs_.participant_id() != 0; }
   [[nodiscard]] std::uint32_t participant() const { return inputs_.participant_id(); }
@@ -52,6 +60,7 @@ class BrowserSeat {
   std::unique_ptr<transport::Participant> participant_;
   client::SessionInputs inputs_;  // after the participant: its writers go first
   Clock::time_point deadline_;
+  std::vector<BrowserCommand> waiting_;  // until the server's readers have matched
   std::string failure_;
   bool reported_{false};
 };

@@ -2,6 +2,8 @@
 
 #include <cctype>
 #include <cstdio>
+
+#include <boost/asio/post.hpp>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -102,7 +104,7 @@ Gateway::Gateway(GatewayOptions options) : options_(std::move(options)), poll_ti
 
 Gateway::~Gateway() {
   for (auto& [id, b] : browsers_)
-    if (b.seat) retirer_.retire(std::move(b.seat));
+    if (b.seat) seats_.retire(std::move(b.seat));
 }
 
 std::string Gateway::url() const {
@@ -121,7 +123,10 @@ void Gateway::schedule_poll() {
     if (ec) return;
     if (stop_ && stop_->load()) {
       web_->stop();
-      for (auto& [id, b] : browsers_) b.link->close(CloseCode::Normal, "the gateway is stopping");
+      for (auto& [id, b] : browsers_) {
+        report(b, "was still here at the stop");
+        b.link->close(CloseCode::Normal, "the gateway is stopping");
+      }
       // Give the close frames a moment to go out, then end.
       poll_timer_.expires_after(std::chrono::milliseconds(200));
       poll_timer_.async_wait([this](const boost::system::error_code&) { io_.stop(); });
@@ -264,7 +269,7 @@ std::optional<Invite> Gateway::admit(const std::string& target) {
 }
 
 void Gateway::opened(const std::shared_ptr<BrowserLink>& link, const Invite& who) {
-  Browser b{link, nullptr, who, {}};
+  Browser b{link, nullptr, who, {}, {}};
   link->send_text(share(welcome_message(who.name, who.role, replaying() ? player_->duration() : -1.0)));
   link->send_text(groups_message_);
   std::fprintf(stderr, "velos-gateway: %s (%s) connected\n", who.name.c_str(), transport::role_name(who.role));
@@ -276,12 +281,21 @@ void Gateway::opened(const std::shared_ptr<BrowserLink>& link, const Invite& who
   }
   if (!last_session_.empty()) link->offer(BrowserLink::Slot::Session, share(last_session_));
   link->send_history({history_.begin(), history_.end()});
-  try {
-    b.seat = std::make_unique<BrowserSeat>(options_.session, who);
-  } catch (const std::exception& e) {
-    link->send_text(share(join_failed_message(std::string("the gateway could not join: ") + e.what())));
-  }
   browsers_.emplace(link->id(), std::move(b));
+  seats_.run([this, id = link->id(), who, session = options_.session] {
+    std::shared_ptr<BrowserSeat> seat;
+    std::string why;
+    try {
+      seat = std::make_shared<BrowserSeat>(session, who);
+    } catch (const std::exception& e) {
+      why = e.what();
+    }
+    boost::asio::post(io_, [this, id, why, seat]() mutable {
+      if (seat) return seated(id, std::move(seat));
+      const auto it = browsers_.find(id);
+      if (it != browsers_.end()) it->second.link->send_text(share(join_failed_message("the gateway could not join: " + why)));
+    });
+  });
 }
 
 void Gateway::message(BrowserLink& link, const std::string& text) {
@@ -296,7 +310,7 @@ void Gateway::message(BrowserLink& link, const std::string& text) {
   const char* type = command_type(d.command);
   if (!role_may(b.who.role, d.command, replaying())) {
     const std::string why = replaying() ? std::string("this is a recording: ") + type + " does nothing here"
-                                        : std::string("a ") + transport::role_name(b.who.role) + " may not send " + type;
+                                        : std::string("the role ") + transport::role_name(b.who.role) + " may not send " + type;
     link.send_text(share(refused_message(type, why)));
     return;
   }
@@ -309,17 +323,34 @@ void Gateway::message(BrowserLink& link, const std::string& text) {
     replay_command(b, *replay);
     return;
   }
-  const std::string why = b.seat ? b.seat->send(d.command) : "not in the session";
+  std::string why;
+  if (b.seat) why = b.seat->send(d.command);
+  else if (b.early.size() < BrowserSeat::kMaxWaiting) b.early.push_back(d.command);
+  else why = "not in the session yet, and already " + std::to_string(BrowserSeat::kMaxWaiting) + " inputs wait";
   if (!why.empty()) link.send_text(share(refused_message(type, why)));
+}
+
+void Gateway::report(const Browser& b, const char* how) {
+  std::fprintf(stderr, "velos-gateway: %s %s (%llu frames sent, %llu skipped for a slow reader, %.1f MB)\n", b.who.name.c_str(), how,
+               static_cast<unsigned long long>(b.link->frames_sent()), static_cast<unsigned long long>(b.link->frames_skipped()),
+               static_cast<double>(b.link->bytes_sent()) / 1e6);
+}
+
+void Gateway::seated(std::uint64_t browser, std::shared_ptr<BrowserSeat> seat) {
+  const auto it = browsers_.find(browser);
+  if (it == browsers_.end()) return seats_.retire(std::move(seat));  // it left before its seat was made
+  Browser& b = it->second;
+  b.seat = std::move(seat);
+  for (const auto& c : b.early)
+    if (std::string why = b.seat->send(c); !why.empty()) b.link->send_text(share(refused_message(command_type(c), why)));
+  b.early.clear();
 }
 
 void Gateway::closed(BrowserLink& link) {
   const auto it = browsers_.find(link.id());
   if (it == browsers_.end()) return;
-  std::fprintf(stderr, "velos-gateway: %s left (%llu frames sent, %llu skipped for a slow reader, %.1f MB)\n",
-               it->second.who.name.c_str(), static_cast<unsigned long long>(link.frames_sent()),
-               static_cast<unsigned long long>(link.frames_skipped()), static_cast<double>(link.bytes_sent()) / 1e6);
-  if (it->second.seat) retirer_.retire(std::move(it->second.seat));
+  report(it->second, "left");
+  if (it->second.seat) seats_.retire(std::move(it->second.seat));
   browsers_.erase(it);
 }
 

@@ -21,7 +21,7 @@
 #include "server/gateway/Invites.hpp"
 #include "server/gateway/RecordingPlayer.hpp"
 #include "server/gateway/SceneAssets.hpp"
-#include "server/gateway/SeatRetirer.hpp"
+#include "server/gateway/SeatWorker.hpp"
 #include "server/gateway/WebServer.hpp"
 
 namespace velos::gateway {
@@ -59,9 +59,10 @@ class Gateway final : public Hub {
  private:
   struct Browser {
     std::shared_ptr<BrowserLink> link;
-    std::unique_ptr<BrowserSeat> seat;  ///< live sessions
+    std::shared_ptr<BrowserSeat> seat;  ///< live sessions; made on SeatWorker's thread
     Invite who;
     ReplayCursor cursor;                ///< replays
+    std::vector<BrowserCommand> early;  ///< inputs that came before its seat was made (at most BrowserSeat::kMaxWaiting)
   };
 
   void poll();
@@ -74,6 +75,8 @@ class Gateway final : public Hub {
   void broadcast_text(const std::string& text);
   void session_changed(const SessionInfo& info);
   HttpAnswer file(const std::string& name) const;
+  void seated(std::uint64_t browser, std::shared_ptr<BrowserSeat> seat);
+  static void report(const Browser& b, const char* how);
 
   GatewayOptions options_;
   boost::asio::io_context io_;
@@ -87,7 +90,7 @@ class Gateway final : public Hub {
   std::shared_ptr<const std::string> groups_message_;
   std::unique_ptr<WebServer> web_;
   std::map<std::uint64_t, Browser> browsers_;
-  SeatRetirer retirer_;
+  SeatWorker seats_;  // after browsers_: ends before them, so no seat it makes outlives the gateway
   boost::asio::steady_timer poll_timer_;
   const std::atomic<bool>* stop_{nullptr};
   std::uint64_t frames_seen_{0};

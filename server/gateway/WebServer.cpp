@@ -31,6 +31,7 @@ using asio::use_awaitable;
 namespace {
 
 constexpr auto kHttpTimeout = std::chrono::seconds(30);
+constexpr std::size_t kHardMessageLimit = 1024 * 1024;  // bytes
 constexpr const char* kServerName = "velos-gateway";
 
 /// Messages a browser may send: a token bucket.
@@ -56,8 +57,10 @@ class WebSocketLink : public BrowserLink, public std::enable_shared_from_this<We
  public:
   WebSocketLink(Stream stream, Hub& hub, Invite who, std::uint64_t id, const WebServerOptions& o)
       : ws_(std::move(stream)), wake_(ws_.get_executor()), hub_(hub), who_(std::move(who)), id_(id),
-        limit_(o.max_rate, o.burst) {
-    ws_.read_message_max(o.max_message);
+        limit_(o.max_rate, o.burst), max_message_(o.max_message) {
+    // Beast's own limit drops the connection at once, and browsers then see no close frame (1006):
+    // a message over the protocol's limit is read (up to this hard one) and closed for properly.
+    ws_.read_message_max(std::max<std::size_t>(o.max_message, kHardMessageLimit));
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
     ws_.set_option(websocket::stream_base::decorator(
         [](websocket::response_type& r) { r.set(http::field::server, kServerName); }));
@@ -129,6 +132,10 @@ class WebSocketLink : public BrowserLink, public std::enable_shared_from_this<We
           close(CloseCode::Unsupported, "binary messages are not accepted");
           continue;
         }
+        if (buffer.size() > max_message_) {
+          close(CloseCode::TooBig, "message too big: over " + std::to_string(max_message_) + " bytes");
+          continue;
+        }
         if (!limit_.take()) {
           close(CloseCode::Policy, "flooding: more than the allowed messages a second");
           continue;
@@ -192,6 +199,7 @@ class WebSocketLink : public BrowserLink, public std::enable_shared_from_this<We
   Invite who_;
   std::uint64_t id_;
   RateLimit limit_;
+  std::size_t max_message_;  // bytes
   std::deque<std::shared_ptr<const std::string>> texts_;
   std::size_t history_left_{0};  // of texts_, how many are history (not bounded)
   std::shared_ptr<const std::string> slots_[3];
@@ -252,6 +260,7 @@ struct WebServer::Impl {
       // Frames are written whole and at once: Nagle's wait for an acknowledgement (up to the
       // peer's delayed-ACK 40 ms) would only add latency.
       socket.set_option(tcp::no_delay(true), ec);
+      if (options.send_buffer > 0) socket.set_option(asio::socket_base::send_buffer_size(options.send_buffer), ec);
       if (tls) asio::co_spawn(io, serve_tls(std::move(socket)), asio::detached);
       else asio::co_spawn(io, serve(beast::tcp_stream(std::move(socket))), asio::detached);
     }

@@ -69,6 +69,11 @@ struct WebServerOptions {
   double max_rate{60.0};   ///< messages per s a browser may send on average ...
   double burst{120.0};     ///< ... and at once
   std::size_t max_message{16 * 1024};  ///< bytes
+  /// Bytes the kernel may hold for a browser that has not read them (SO_SNDBUF). Small keeps what a
+  /// slow browser gets fresh (the gateway holds back all but the newest frame); it must still pass
+  /// the frames of a fast browser within one round trip: 512 KiB is 4 frames of 10,000 people, and
+  /// 5 MB/s at a 100 ms round trip. 0: the kernel's own (it grows to MBs).
+  int send_buffer{512 * 1024};
 };
 
 class WebServer {

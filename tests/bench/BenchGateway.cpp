@@ -24,6 +24,7 @@
 #include "idl/transport/Participant.hpp"
 #include "tests/support/DomainIds.hpp"
 #include "tests/support/LiveGateway.hpp"
+#include "tests/support/OpenDeckScene.hpp"
 #include "tests/support/Process.hpp"
 #include "tests/support/WebSocketClient.hpp"
 
@@ -34,33 +35,6 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 namespace {
-
-/// An open deck four times as long as it is wide, everyone starting in its aft half (1 person
-/// per m^2) and walking to its forward end: nobody arrives within the bench.
-fs::path write_scene(const fs::path& dir, std::size_t n, double rate) {
-  const double width = std::sqrt(static_cast<double>(n) / 2.0), length = 4.0 * width;
-  fs::create_directories(dir);
-  {
-    std::ofstream obj(dir / "deck.obj");
-    obj << "v 0 0 0\nv " << length << " 0 0\nv " << length << " " << width << " 0\nv 0 " << width << " 0\nf 1 2 3\nf 1 3 4\n";
-  }
-  std::ofstream y(dir / "scene.yaml");
-  y << "velos_scene: 1\nname: gateway-bench-" << n << "\n"
-    << "simulation: {dt: " << 1.0 / rate << ", duration: 3600, seed: 1, sample_interval: 1.0}\n"
-    << "geometry:\n  units: m\n  up: z\n  navmesh: {cell_size: 0.3}\n  decks:\n    - {id: 1, name: Open deck, mesh: deck.obj, z: 0}\n"
-    << "topology:\n  areas:\n"
-    << "    - {name: aft, kind: room, deck: 1, polygon: [[1, 1], [" << length / 2 << ", 1], [" << length / 2 << ", " << width - 1
-    << "], [1, " << width - 1 << "]]}\n"
-    << "    - {name: fore, kind: assembly, deck: 1, polygon: [[" << length - 3 << ", 1], [" << length - 1 << ", 1], [" << length - 1
-    << ", " << width - 1 << "], [" << length - 3 << ", " << width - 1 << "]]}\n"
-    << "minds:\n  default:\n    relaxation_time: 0.5\n    arrival_radius: 1.0\n    behaviours:\n"
-    << "      - {kind: path_following, weight: 1.0, distance: 1.5, radius: 1.5}\n"
-    << "      - {kind: separation, weight: 0.5, radius: 0.6}\n"
-    << "      - {kind: containment, weight: 1.0, radius: 0.3}\n"
-    << "populations:\n  - {name: crowd, count: " << n << ", start: aft, target: fore, speed: {min: 0.4, max: 0.6}}\n"
-    << "ship_motion: {source: none}\n";
-  return dir / "scene.yaml";
-}
 
 double cpu_seconds(int pid) {
   std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
@@ -141,7 +115,7 @@ void read_as_browser(std::uint16_t port, const std::string& target, const std::a
 
 json run_case(std::size_t n, int browsers, double seconds, double rate, bool page) {
   const fs::path dir = test::fresh_dir("gateway-bench-" + std::to_string(n));
-  const fs::path scene = write_scene(dir / "scene", n, rate);
+  const fs::path scene = test::write_open_deck_scene(dir / "scene", n, rate);
   const std::uint32_t domain = test::domain::kGatewayBench;
   const std::vector<std::string> server_args{"--rate", std::to_string(rate)};
   json out{{"agents", n}, {"browsers", browsers}, {"rate_hz", rate}, {"seconds", seconds}};

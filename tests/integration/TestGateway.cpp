@@ -4,11 +4,14 @@
 #include <sqlite3.h>
 
 #include <fstream>
+#include <regex>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "tests/support/DomainIds.hpp"
 #include "tests/support/LiveGateway.hpp"
+#include "tests/support/OpenDeckScene.hpp"
 #include "tests/support/WebSocketClient.hpp"
 
 using namespace std::chrono_literals;
@@ -250,7 +253,7 @@ TEST(Gateway, BadInputClosesThatBrowserWithAReasonAndNothingElse) {
       {"a number out of range", [](auto& c) { c.send_text(R"({"type":"go","x":1e300,"y":0})"); }, 1007, "malformed:"},
       {"an unknown type", [](auto& c) { c.send_text(R"({"type":"teleport"})"); }, 1007, "malformed:"},
       {"binary", [](auto& c) { c.send_binary(std::string(64, '\x01')); }, 1003, "binary messages are not accepted"},
-      {"64 KiB", [](auto& c) { c.send_text(std::string(64 * 1024, ' ')); }, 1009, ""},
+      {"64 KiB", [](auto& c) { c.send_text(std::string(64 * 1024, ' ')); }, 1009, "message too big:"},
       {"a flood", [](auto& c) { for (int i = 0; i < 500; ++i) c.send_text(R"({"type":"ping","t":0})"); }, 1008, "flooding:"},
   };
   for (const Case& k : cases) {
@@ -366,4 +369,48 @@ TEST(Gateway, BadArgumentsAndFilesExitTwoSayingWhere) {
   const auto help = run({"--help"});
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("--invites"), std::string::npos);
+}
+
+TEST(Gateway, ASlowBrowserGetsFewerFramesAndSlowsNobody) {
+  // 2,000 people: 24 KB frames at 30 a second, more than the sockets hold while a browser stalls.
+  const auto dir = velos::test::fresh_dir("gateway-slow-scene");
+  LiveGatewayOptions o;
+  o.scene = velos::test::write_open_deck_scene(dir, 2000, 30.0).string();
+  o.domain = velos::test::domain::kGatewaySlowReader;
+  o.server_args = {"--rate", "30"};
+  o.record = false;
+  LiveGateway g("gateway-slow", o);
+  WebSocketClient fast(g.port(), g.ws_target("observer")), slow(g.port(), g.ws_target("passenger"), 64 * 1024);
+  ASSERT_TRUE(slow.read(5s));  // its welcome: then it stops reading
+  next_frame(fast, 30s);       // the crowd is made and running
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::uint64_t first = next_frame(fast).tick;
+  std::uint64_t frames = 0, last = first;
+  while (std::chrono::steady_clock::now() - t0 < 5s) {
+    last = next_frame(fast).tick;
+    ++frames;
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The session kept its pace (30 ticks a second, within 10%), and the reading browser got nearly
+  // every tick (best effort over DDS may lose a few).
+  EXPECT_NEAR(static_cast<double>(last - first) / seconds, 30.0, 3.0);
+  EXPECT_GE(static_cast<double>(frames), 0.85 * static_cast<double>(last - first));
+  // The stalled browser catches up with the newest frame within what the sockets held (the
+  // gateway's 512 KiB and its own 64 KiB: some 25 frames), not through a backlog of 150.
+  std::uint64_t drained = 0;
+  const auto drain_until = std::chrono::steady_clock::now() + 10s;
+  while (std::chrono::steady_clock::now() < drain_until) {
+    const auto msg = slow.read(2s);
+    ASSERT_TRUE(msg);
+    if (!msg->binary) continue;
+    ++drained;
+    if (velos::test::decode_browser_frame(msg->data).tick >= last) break;
+  }
+  EXPECT_LT(drained, 60u);
+  const auto stopped = g.stop_gateway();
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(stopped.err, m, std::regex(R"(passenger-person (?:left|was still here at the stop) \((\d+) frames sent, (\d+) skipped)")))
+      << stopped.err;
+  EXPECT_GT(std::stoul(m[2]), 0u) << "the stalled browser was sent every frame: " << m[0];
+
 }

@@ -25,8 +25,13 @@ struct WebSocketClient::Impl {
   bool closed{false};
 };
 
-WebSocketClient::WebSocketClient(std::uint16_t port, const std::string& target) : impl_(std::make_unique<Impl>()) {
+WebSocketClient::WebSocketClient(std::uint16_t port, const std::string& target, int receive_buffer)
+    : impl_(std::make_unique<Impl>()) {
   auto& lowest = beast::get_lowest_layer(impl_->ws);
+  if (receive_buffer > 0) {
+    lowest.socket().open(tcp::v4());
+    lowest.socket().set_option(asio::socket_base::receive_buffer_size(receive_buffer));
+  }
   lowest.connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"), port));
   websocket::response_type answer;
   boost::system::error_code ec;

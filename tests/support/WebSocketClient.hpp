@@ -18,7 +18,8 @@ class WebSocketClient {
  public:
   /// Connects to 127.0.0.1:`port` and opens `target` (e.g. "/ws?token=..."). Throws
   /// std::runtime_error with the HTTP status if the gateway refuses the upgrade.
-  WebSocketClient(std::uint16_t port, const std::string& target);
+  /// `receive_buffer` > 0: SO_RCVBUF in bytes (a small one stands for a browser that reads slowly).
+  WebSocketClient(std::uint16_t port, const std::string& target, int receive_buffer = 0);
   ~WebSocketClient();
 
   /// The next message, or none if `timeout` passed or the connection closed (then closed() holds).

@@ -12,6 +12,8 @@ set(VELOS_WEB_TESTS
   designer_pause
   observer_refused
   bad_input
+  click_go
+  replay
 )
 
 foreach(name IN LISTS VELOS_WEB_TESTS)
@@ -27,3 +29,11 @@ foreach(name IN LISTS VELOS_WEB_TESTS)
     RESOURCE_LOCK velos_web_browser
     TIMEOUT 120)
 endforeach()
+
+# The page's modules in Node alone (no browser, no session): decoding frames, colours.
+if(NODE)
+  add_test(NAME web_page_modules COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/page_modules.mjs)
+else()
+  add_test(NAME web_page_modules COMMAND ${CMAKE_COMMAND} -P ${VELOS_WEB_NO_NODE})
+endif()
+set_tests_properties(web_page_modules PROPERTIES LABELS "unit;web" TIMEOUT 30)

@@ -50,13 +50,14 @@ try {
           count += 1;
           if (now - t0 < ms) return requestAnimationFrame(tick);
           const dt = (now - t0) / 1000;
-          resolve({ raf: count / dt, pageFps: s.fps, agentFrames: (s.frames - frames0) / dt, agents: s.lastFrame?.count ?? 0 });
+          resolve({ raf: count / dt, pageFps: s.fps, agentFrames: (s.frames - frames0) / dt, agents: s.lastFrame?.count ?? 0, gpu: s.gpu });
         };
         requestAnimationFrame(tick);
       }),
     seconds * 1000,
   );
-  console.log(`page_fps agents=${r.agents} fps=${r.raf.toFixed(1)} page_reported=${r.pageFps.toFixed(1)} agent_frames_per_s=${r.agentFrames.toFixed(1)} size=${width}x${height}`);
+  console.log(`page_fps agents=${r.agents} fps=${r.raf.toFixed(1)}`);
+  console.log(`  page's own figure ${r.pageFps.toFixed(1)} frames/s; agent frames drawn ${r.agentFrames.toFixed(1)}/s; ${width}x${height}; ${r.gpu}`);
 } finally {
   clearTimeout(watchdog);
   await browser.close();

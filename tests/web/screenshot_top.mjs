@@ -51,8 +51,10 @@ await runWebTest('screenshot_top', async (s) => {
   await waitForPage(page, 'someone walking', () => window.velos.agents().some((a) => !(a.flags & 1) && (a.status === 1 || a.status === 2)), 20000)
     .catch(() => null);
 
+  await waitForPage(page, 'the session to run', () => window.velos.state.session?.status === 'running', 10000);
   await page.click('#pause');
   await waitForPage(page, 'the session to pause', () => window.velos.state.session?.status === 'paused', 10000);
+  await page.$eval('#panel', (panel) => (panel.open = false)); // the whole deck in the picture
   const settled = await waitFor('the newest frame to stay put', async () => {
     const a = await page.evaluate(() => ({ tick: window.velos.state.lastFrame.tick, rendered: window.velos.state.rendered }));
     await new Promise((r) => setTimeout(r, 400));

@@ -41,8 +41,15 @@ export class Areas {
     mesh.position.set(area.min[0], area.min[1], deckZById(this.scene, area.deck));
     mesh.scale.set(area.max[0] - area.min[0], area.max[1] - area.min[1], BARRIER_HEIGHT);
     mesh.name = `blocked ${name}`;
+    mesh.userData.area = { name, ...area };
     this.parent.add(mesh);
     this.blocked.set(name, mesh);
+  }
+
+  /// The blocked area hit by `raycaster` ({name, min, max, deck}), or null.
+  pick(raycaster) {
+    const hits = raycaster.intersectObjects([...this.blocked.values()], false);
+    return hits.length ? hits[0].object.userData.area : null;
   }
 
   unblock(name) {

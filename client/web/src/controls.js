@@ -1,7 +1,9 @@
 // The buttons a role has, built from welcome.may: crew actions for crew and designers, the
-// session's controls for designers, the camera for everyone. Doors are toggled by clicking them.
+// session's controls for designers, the camera for everyone. Doors are toggled by clicking them,
+// blocked areas lifted by clicking them; guiding a group and blocking an area take deck clicks.
 import { message } from './protocol.js';
 import { CAMERA_MODES } from './camera.js';
+import { deckIdAt } from './deckz.js';
 
 const SPEEDS = [0.5, 1, 2, 4];
 
@@ -29,6 +31,7 @@ export class Controls {
     this.scene = scene;
     this.log = log;
     this.pendingGuide = null; // group name waiting for a target click
+    this.pendingBlock = null; // corners clicked so far of an area to block
     this.cameraSelect = null;
   }
 
@@ -60,11 +63,20 @@ export class Controls {
     const groups = el('select', { id: 'guide-group' });
     for (const g of this.scene.groups ?? []) groups.append(el('option', { value: g, textContent: g }));
     const guide = button('Guide to\u2026', () => {
+      this.pendingBlock = null;
       this.pendingGuide = groups.value || null;
       if (this.pendingGuide) this.log.note(`click the deck where ${this.pendingGuide} should go`);
     }, 'guide');
+    const block = button('Block area\u2026', () => {
+      this.pendingGuide = null;
+      this.pendingBlock = [];
+      this.log.note('click two opposite corners of the area to block (click a barrier to lift it)');
+    }, 'block');
     const alarm = button('Alarm', () => this.send(message.crew('sound_alarm')), 'alarm');
-    return el('div', { className: 'section' }, [el('div', { className: 'title', textContent: 'crew' }), groups, guide, alarm]);
+    return el('div', { className: 'section' }, [el('div', { className: 'title', textContent: 'crew' }),
+      el('div', { className: 'row' }, [groups, guide]),
+      el('div', { className: 'row' }, [block, alarm]),
+    ]);
   }
 
   designerSection() {
@@ -85,9 +97,10 @@ export class Controls {
     return el('div', { className: 'section' }, [
       el('div', { className: 'title', textContent: 'session' }),
       el('div', { className: 'row' }, [
-        button('Pause', () => c('pause'), 'pause'),
-        button('Resume', () => c('resume'), 'resume'),
-        button('Step', () => c('step', { count: 1 }), 'step'),
+        (this.pauseButton = button('Pause', () => c('pause'), 'pause')),
+        // A session waiting for its start (velos-server --wait-start) is started, not resumed.
+        (this.resumeButton = button('Resume', () => c(this.status === 'waiting' ? 'start' : 'resume'), 'resume')),
+        (this.stepButton = button('Step', () => c('step', { count: 1 }), 'step')),
         speed,
       ]),
       el('div', { className: 'row' }, [seed.row, button('Reset', () => c('reset', { count: Number(seed.input.value) }), 'reset')]),
@@ -96,9 +109,16 @@ export class Controls {
     ]);
   }
 
-  /// Shows the session's sea state in the inputs the first time it is known.
+  /// Follows the session: which buttons make sense now, and its sea state in the inputs the first
+  /// time it is known.
   showSession(session) {
-    if (!this.seaInputs || this.seaShown || !session) return;
+    if (!this.seaInputs || !session) return;
+    this.status = session.status;
+    this.pauseButton.disabled = session.status !== 'running';
+    this.resumeButton.disabled = session.status !== 'paused' && session.status !== 'waiting';
+    this.resumeButton.textContent = session.status === 'waiting' ? 'Start' : 'Resume';
+    this.stepButton.disabled = session.status !== 'paused';
+    if (this.seaShown) return;
     this.seaShown = true;
     if (Number.isFinite(session.hs)) this.seaInputs.hs.value = String(session.hs);
     if (Number.isFinite(session.tp) && session.tp > 0) this.seaInputs.tp.value = String(session.tp);
@@ -106,11 +126,27 @@ export class Controls {
     if (Number.isFinite(session.seed)) this.seaInputs.seed.value = String(session.seed + 1);
   }
 
-  /// A deck click while a guide is pending goes to it; returns whether it was taken.
+  /// A deck click while a guide or a block is pending goes to it; returns whether it was taken.
   takeDeckClick(at) {
-    if (!this.pendingGuide) return false;
-    this.send(message.crew('guide_group', { name: this.pendingGuide, x0: at.x, y0: at.y, x1: at.x, y1: at.y }));
-    this.pendingGuide = null;
-    return true;
+    const deck = deckIdAt(this.scene, at.z);
+    if (this.pendingGuide) {
+      this.send(message.crew('guide_group', { name: this.pendingGuide, x0: at.x, y0: at.y, x1: at.x, y1: at.y, deck }));
+      this.pendingGuide = null;
+      return true;
+    }
+    if (this.pendingBlock) {
+      this.pendingBlock.push(at);
+      if (this.pendingBlock.length < 2) return true;
+      const [a, b] = this.pendingBlock;
+      this.send(message.crew('block_area', { x0: a.x, y0: a.y, x1: b.x, y1: b.y, deck }));
+      this.pendingBlock = null;
+      return true;
+    }
+    return false;
+  }
+
+  /// Lifts a blocked area by its corners (how the server knows it).
+  unblock(area) {
+    this.send(message.crew('unblock_area', { x0: area.min[0], y0: area.min[1], x1: area.max[0], y1: area.max[1], deck: area.deck }));
   }
 }

@@ -18,7 +18,7 @@ export class Hud {
     const who = state.welcome ? `${state.welcome.name} (${state.welcome.role})` : '';
     const lines = [
       `${who}  ${connection}`,
-      `t ${fixed(s.sim_time ?? state.ship?.sim_time)} s   ${s.status ?? '-'}   x${fixed(s.speed, 2)}`,
+      `t ${fixed(s.sim_time ?? state.ship?.sim_time)} s   ${s.status ?? '-'}   ${s.speed > 0 ? `x${fixed(s.speed, 2)}` : s.speed === 0 ? 'as fast as it steps' : ''}`,
       `sea Hs ${fixed(s.hs)} m  Tp ${fixed(s.tp)} s  heading ${fixed(degrees, 0)}\u00b0`,
       `arrived ${s.arrived ?? '-'} / ${s.agents ?? '-'}   MII ${state.miiCount}`,
       `${fixed(state.fps, 0)} frames/s drawn (${fixed(state.frameFps, 0)} agent frames/s)`,

@@ -20,6 +20,8 @@ export function makeLabel(text) {
   const texture = new THREE.CanvasTexture(canvas);
   const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: texture, depthTest: false }));
   sprite.scale.set((HEIGHT * canvas.width) / canvas.height, HEIGHT, 1);
+  // Drawn above its anchor on the screen, so that from straight above it does not hide the body.
+  sprite.center.set(0.5, -0.6);
   sprite.renderOrder = 10;
   sprite.userData.text = text;
   return sprite;

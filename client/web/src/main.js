@@ -59,6 +59,7 @@ async function start() {
 
   const canvas = document.getElementById('view');
   const view = createSceneView(canvas, scene);
+  state.gpu = view.gpu;
   const rig = new CameraRig(scene, view.ship, canvas);
   rig.setMode(askedCamera ?? 'overview');
   const vr = new VrRig(view.renderer, view.world);
@@ -71,7 +72,7 @@ async function start() {
   const bodies = new Bodies(scene, view.ship);
   for (const d of scene.doors ?? []) state.doorsOpen[d.name] = !!d.open;
   let deckMeshes = [];
-  loadDeck(apiUrl('decks.glb', token), scene.bounds)
+  loadDeck(apiUrl('decks.glb', token))
     .then(({ root, meshes }) => {
       view.ship.add(root);
       deckMeshes = meshes;
@@ -112,6 +113,7 @@ async function start() {
       const f = decodeFrame(buffer);
       if (!f) return log.note('a binary message that is not a frame');
       state.framesReceived += 1;
+      state.lastReceived = { tick: f.tick, count: f.count };
       pendingFrame = f;
     },
     onClose(code, reason) {
@@ -125,11 +127,16 @@ async function start() {
   startKeyWalking({ facing: () => rig.facing(), send: (m) => may().has('move') && send(m) });
   startPointer({
     canvas, rig, ship: view.ship,
-    pickables: () => ({ doors, deckMeshes }),
+    pickables: () => ({ doors, areas, deckMeshes }),
     onDoor(name) {
       if (!may().has('crew')) return false;
       const open = doors.isOpen(name);
       send({ type: 'crew', action: open ? 'close_door' : 'open_door', name });
+      return true;
+    },
+    onBlocked(area) {
+      if (!may().has('crew')) return false;
+      controls.unblock(area);
       return true;
     },
     onDeck(at) {
@@ -158,6 +165,7 @@ async function start() {
   };
 
   let second = performance.now();
+  let hudShown = second;
   let renders = 0;
   let framesThisSecond = 0;
   view.renderer.setAnimationLoop(() => {
@@ -190,7 +198,10 @@ async function start() {
       renders = 0;
       framesThisSecond = 0;
       second = now;
+    }
+    if (now - hudShown >= 250) {
       hud.update(state);
+      hudShown = now;
     }
   });
   hud.update(state);

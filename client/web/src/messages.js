@@ -44,6 +44,9 @@ export function messageHandler(parts) {
     },
     session(m) {
       state.session = m;
+      // A reset gives avatars new agents: follow mine by my participant id.
+      const me = m.participants?.find((p) => p.id === state.participant);
+      if (me && Number.isInteger(me.avatar)) state.avatar = me.avatar;
       parts.bodies?.setParticipants(m.participants);
       parts.onSession?.(m);
     },
@@ -61,6 +64,14 @@ export function messageHandler(parts) {
     },
     pong(m) {
       keep(state.pongs, m);
+    },
+    // A replay went back on its timeline: what the events built is undone, and they come again.
+    replay_seek(m) {
+      state.events.length = 0;
+      state.miiCount = 0;
+      state.replaySeeks += 1;
+      log.note(`replay from ${Number(m.t).toFixed(1)} s`);
+      parts.onReset?.();
     },
   };
 

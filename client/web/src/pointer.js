@@ -1,13 +1,13 @@
 // Clicks and drags on the picture. A drag turns the view (follow, first person; OrbitControls
-// does its own in overview). A click picks what is under it: a door (crew toggles it), or a point
-// on the deck (a pending crew target, else `go` there), converted from the world to the ship
-// frame by undoing the ship group's transform.
+// does its own in overview). A click picks what is under it: a door, a blocked area, or a point
+// on the deck, converted from the world to the ship frame by undoing the ship group's transform.
 import * as THREE from 'three';
 
 const CLICK_SLOP = 5; // CSS px: moved less than this between press and release, it is a click
 
-/// rig: CameraRig; pickables(): {doors, deckMeshes}; onDoor(name), onDeck({x, y}) act on them.
-export function startPointer({ canvas, rig, ship, pickables, onDoor, onDeck }) {
+/// rig: CameraRig; pickables(): {doors, areas, deckMeshes}; onDoor(name), onBlocked(area) and
+/// onDeck({x, y, z}) act on what was clicked, the first two returning whether they took it.
+export function startPointer({ canvas, rig, ship, pickables, onDoor, onBlocked, onDeck }) {
   const raycaster = new THREE.Raycaster();
   let press = null;
 
@@ -18,13 +18,15 @@ export function startPointer({ canvas, rig, ship, pickables, onDoor, onDeck }) {
 
   function click(e) {
     raycaster.setFromCamera(ndc(e), rig.camera);
-    const { doors, deckMeshes } = pickables();
+    const { doors, areas, deckMeshes } = pickables();
     const door = doors?.pick(raycaster);
     if (door && onDoor(door)) return;
+    const blocked = areas?.pick(raycaster);
+    if (blocked && onBlocked(blocked)) return;
     const hits = raycaster.intersectObjects(deckMeshes ?? [], false);
     if (!hits.length) return;
     const local = ship.worldToLocal(hits[0].point.clone());
-    onDeck({ x: local.x, y: local.y });
+    onDeck({ x: local.x, y: local.y, z: local.z });
   }
 
   canvas.addEventListener('pointerdown', (e) => {

@@ -29,7 +29,7 @@ export function decodeFrame(buffer) {
     count,
     tick: v.getFloat64(8, true),
     simTime: v.getFloat64(16, true),
-    gatewayMs: v.getFloat64(24, true),
+    serverMs: v.getFloat64(24, true), // the server host's monotonic clock: for latency only
     id: new Uint32Array(count),
     x: new Float32Array(count),
     y: new Float32Array(count),
@@ -64,5 +64,5 @@ export const message = {
   crew: (action, fields = {}) => ({ type: 'crew', action, ...fields }),
   control: (kind, fields = {}) => ({ type: 'control', kind, ...fields }),
   ping: (t) => ({ type: 'ping', t }),
-  replay: (action, t) => ({ type: 'replay', action, t }),
+  replay: (action, fields = {}) => ({ type: 'replay', action, ...fields }),
 };

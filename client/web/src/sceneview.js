@@ -11,8 +11,22 @@ const SUN_DIRECTION = new THREE.Vector3(0.35, 0.25, 0.9).normalize();
 const AMBIENT = 0.45;
 const SUN = 0.55;
 
+/// The GPU's name, from a throwaway context (the real one's options depend on it).
+function gpuName() {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  if (!gl) return '';
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = `${gl.getParameter(gl.RENDERER)} ${info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : ''}`.trim();
+  gl.getExtension('WEBGL_lose_context')?.loseContext();
+  return name;
+}
+
 export function createSceneView(canvas, scene) {
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
+  const gpu = gpuName();
+  // Multisampling halves the frame rate of a software renderer (SwiftShader, llvmpipe): not there.
+  const software = /swiftshader|llvmpipe|software/i.test(gpu);
+  // preserveDrawingBuffer: the picture can be read back after it is shown (tests, screenshots).
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: !software, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
   renderer.toneMapping = THREE.NoToneMapping;
@@ -42,5 +56,5 @@ export function createSceneView(canvas, scene) {
     return { width: w, height: h };
   }
 
-  return { renderer, world, ship, sea, resize };
+  return { renderer, world, ship, sea, resize, gpu };
 }

@@ -5,6 +5,7 @@ export function createState() {
   return {
     httpStatus: null, // of /api/scene: 401 for a wrong token
     decksLoaded: false,
+    gpu: '', // the renderer's name
     connected: false,
     closed: null, // {code, reason} once the WebSocket has closed
     welcome: null,
@@ -17,7 +18,8 @@ export function createState() {
     frames: 0, // agent frames drawn
     framesReceived: 0,
     rendered: 0, // pictures rendered
-    lastFrame: null, // {tick, count}
+    lastFrame: null, // {tick, count} of the newest frame drawn
+    lastReceived: null, // {tick, count} of the newest frame received
     events: [],
     refused: [],
     pongs: [],
@@ -26,6 +28,7 @@ export function createState() {
     frameFps: 0, // agent frames drawn per second
     doorsOpen: {}, // door name -> bool
     miiCount: 0,
+    replaySeeks: 0, // replay_seek messages seen
   };
 }
 

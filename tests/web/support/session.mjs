@@ -28,10 +28,11 @@ function mustExist(file, what) {
   return file;
 }
 
-/// 100..230, from the test's name and this process, so that tests running at once do not meet.
+/// 150..189, from the test's name and this process: the range tests/support/DomainIds.hpp leaves
+/// to the browser tests (which run one at a time), so that they never meet another test's session.
 export function domainFor(testName) {
   const h = createHash('sha1').update(`${testName}:${process.pid}`).digest();
-  return 100 + (h.readUInt32LE(0) % 131);
+  return 150 + (h.readUInt32LE(0) % 40);
 }
 
 function loadPuppeteer(source) {
@@ -58,7 +59,8 @@ export class WebSession {
     this.browserLog = [];
   }
 
-  async start({ serverArgs = [] } = {}) {
+  /// replay: record a whole session first and serve the recording (velos-gateway --recording).
+  async start({ serverArgs = [], replay = false } = {}) {
     mustExist(CHROMIUM, 'Chromium');
     const server = mustExist(path.join(this.build, 'server/velos-server'), 'velos-server');
     const gateway = mustExist(path.join(this.build, 'server/velos-gateway'), 'velos-gateway');
@@ -69,10 +71,17 @@ export class WebSession {
     fs.writeFileSync(invites, 'invites:\n' + ROLES.map((r) => `  - {token: ${this.tokens[r]}, name: "${NAMES[r]}", role: ${r}}\n`).join(''));
 
     const scene = path.join(this.source, 'scenes/ropax-deck5-session');
-    this.server = startProcess('server', server, [scene, '--domain', String(this.domain), '--record', this.recording, '--rate', '30', ...serverArgs]);
-    this.gateway = startProcess('gateway', gateway, [
-      '--domain', String(this.domain), '--listen', '127.0.0.1:0', '--invites', invites, '--web-root', this.webRoot,
-    ]);
+    const common = ['--listen', '127.0.0.1:0', '--invites', invites, '--web-root', this.webRoot];
+    if (replay) {
+      // A whole session recorded as fast as it steps, then served as a replay (no DDS).
+      this.server = startProcess('server', server, [scene, '--domain', String(this.domain), '--record', this.recording, '--fast', '--rate', '10', ...serverArgs]);
+      const done = await Promise.race([this.server.exited, bound(30000).then(() => null)]);
+      if (!done || done.code !== 0) throw new Error(`velos-server did not record the session: ${JSON.stringify(done)}`);
+      this.gateway = startProcess('gateway', gateway, ['--recording', this.recording, ...common]);
+    } else {
+      this.server = startProcess('server', server, [scene, '--domain', String(this.domain), '--record', this.recording, '--rate', '30', ...serverArgs]);
+      this.gateway = startProcess('gateway', gateway, ['--domain', String(this.domain), ...common]);
+    }
     const port = await waitFor('the gateway to say where it listens', () => {
       if (!this.gateway.alive) throw new Error('velos-gateway exited');
       for (const line of this.gateway.lines) {
@@ -87,8 +96,11 @@ export class WebSession {
   }
 
   /// A page opened with `role`'s token (or `token`), at `camera`, in a window of `width` x `height`.
-  async open({ role, token, camera, width = 1000, height = 800, waitForFrames = true } = {}) {
-    const page = await this.browser.newPage();
+  async open({ role, token, camera, width = 1000, height = 800, waitForFrames = true, waitForJoin = waitForFrames } = {}) {
+    // A browser context of its own is a window of its own: visible, so it draws (a background tab
+    // gets no animation frames).
+    const context = await this.browser.createBrowserContext();
+    const page = await context.newPage();
     await page.setViewport({ width, height, deviceScaleFactor: 1 });
     const tag = role ?? 'page';
     page.on('console', (m) => this.browserLog.push(`[${tag} console.${m.type()}] ${m.text()}`));
@@ -99,8 +111,8 @@ export class WebSession {
     this.pages.push(page);
     if (waitForFrames) {
       await waitForPage(page, 'frames to be drawn', () => window.velos?.state?.frames > 2, 20000);
-      await waitForPage(page, 'the server to list this person', () => window.velos.state.participant !== null, 15000);
     }
+    if (waitForJoin) await waitForPage(page, 'the server to list this person', () => window.velos.state.participant !== null, 15000);
     return page;
   }
 
@@ -112,7 +124,13 @@ export class WebSession {
 
   /// Rows of `sql` on the recording, as objects (the sqlite3 CLI's -json).
   query(sql) {
-    const out = execFileSync('sqlite3', ['-json', this.recording, sql], { encoding: 'utf8' });
+    let out;
+    try {
+      out = execFileSync('sqlite3', ['-json', this.recording, sql], { encoding: 'utf8' });
+    } catch (e) {
+      if (e.code === 'ENOENT') throw new Error('the sqlite3 program is missing (Debian package sqlite3; tools/install-deps.sh)');
+      throw e;
+    }
     return out.trim() ? JSON.parse(out) : [];
   }
 
