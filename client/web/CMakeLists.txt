@@ -11,6 +11,7 @@ set(VELOS_WEB_SOURCES
   src/colours.js
   src/connection.js
   src/controls.js
+  src/crowdpoints.js
   src/deck.js
   src/deckz.js
   src/doors.js

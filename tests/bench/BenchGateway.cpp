@@ -12,6 +12,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -71,27 +72,33 @@ json percentiles(std::vector<double> v) {
   return j;
 }
 
-/// The session's tick rate and the server's CPU per tick over `seconds`, read by an observer.
+/// The session's tick rate and the server's CPU per tick over `seconds`, from the frames an
+/// observer reads: ticks between the first and last frame over the time between the server's
+/// stamps of them (its own clock: what it produced, whatever the reader's delays).
 json session_rate(std::uint32_t domain, int server_pid, double seconds) {
   transport::ParticipantOptions po;
   po.domain = domain;
   po.name = "velos-gateway-bench";
   transport::Participant participant(po);
   client::SessionView view(participant);
-  transport::wait_until([&] { view.poll(); return view.session() && view.session()->status() == SessionStatus::SESSION_RUNNING; }, 60s);
-  if (!view.session()) return {{"error", "no session"}};
+  const bool running = transport::wait_until([&] { view.poll(); return view.frames_received() > 10; }, 60s);
+  if (!running) return {{"error", "no frames"}};
   std::this_thread::sleep_for(2s);  // past the start
+  std::optional<client::WholeFrame> first, last;
+  view.on_frame = [&](const client::WholeFrame& f) {
+    if (!first) first = f;
+    last = f;
+  };
   view.poll();
-  const auto t0 = Clock::now();
-  const auto tick0 = view.session()->tick();
+  first.reset();
   const double cpu0 = cpu_seconds(server_pid);
-  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
-  view.poll();
-  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  const auto ticks = view.session()->tick() - tick0;
+  const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+  while (Clock::now() < until) view.wait_and_poll(20ms);
   const double cpu = cpu_seconds(server_pid) - cpu0;
-  return {{"ticks_per_s", static_cast<double>(ticks) / wall}, {"server_cpu_ms_per_tick", ticks ? 1e3 * cpu / static_cast<double>(ticks) : 0.0},
-          {"server_cpu_share", cpu / wall}};
+  if (!first || !last || last->tick == first->tick) return {{"error", "no frames in the window"}};
+  const double span = static_cast<double>(last->stamp_ns - first->stamp_ns) * 1e-9;
+  const auto ticks = static_cast<double>(last->tick - first->tick);
+  return {{"ticks_per_s", ticks / span}, {"server_cpu_ms_per_tick", 1e3 * cpu / ticks}, {"server_cpu_share", cpu / seconds}};
 }
 
 struct BrowserFigures {
@@ -141,19 +148,17 @@ json run_case(std::size_t n, int browsers, double seconds, double rate, bool pag
   std::vector<std::thread> readers;
   for (int b = 0; b < browsers; ++b)
     readers.emplace_back([&, b] { read_as_browser(g.port(), g.ws_target("observer"), stop, figures[static_cast<std::size_t>(b)]); });
-  json page_fps;
-  std::thread page_thread;
-  if (page) {
-    page_thread = std::thread([&] {
-      const std::string url = "http://127.0.0.1:" + std::to_string(g.port()) + "/?token=" + g.token("observer") + "&camera=overview";
-      const auto r = test::run_process({"/usr/bin/env", "node", VELOS_SOURCE_DIR "/tests/web/bench_page.mjs", url}, dir, 120s);
-      page_fps = r.out + r.err;
-    });
-  }
   out["through_gateway"] = session_rate(domain, g.server_pid(), seconds);
   stop = true;
   for (auto& t : readers) t.join();
-  if (page_thread.joinable()) page_thread.join();
+  // The page after the rest: software GL in Chromium takes both cores, and would move the figures above.
+  json page_fps;
+  if (page) {
+    const std::string url = "http://127.0.0.1:" + std::to_string(g.port()) + "/?token=" + g.token("observer");
+    const auto r = test::run_process({"/usr/bin/env", "node", VELOS_SOURCE_DIR "/tests/web/bench_page.mjs", url, "--camera", "overview"},
+                                     dir, 120s);
+    page_fps = r.out + r.err;
+  }
   json per_browser = json::array();
   std::vector<double> all_latency;
   for (const auto& f : figures) {

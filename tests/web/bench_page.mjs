@@ -37,6 +37,7 @@ try {
   await page.setViewport({ width, height, deviceScaleFactor: 1 });
   const target = new URL(url);
   if (camera) target.searchParams.set('camera', camera);
+  if (process.env.NOBODIES) await page.evaluateOnNewDocument(() => { globalThis.__nobodies = true; });
   await page.goto(target.href, { waitUntil: 'load', timeout: 20000 });
   await page.waitForFunction(() => window.velos?.state?.frames > 2, { timeout: 20000, polling: 100 });
   const r = await page.evaluate(

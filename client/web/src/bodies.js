@@ -1,13 +1,16 @@
 // People: one InstancedMesh of a capsule, placed and coloured from each agent frame exactly as the
-// capture colours them (docs/capture.md), and a name above each avatar.
+// capture colours them (docs/capture.md), and a name above each avatar. In a crowd of more than
+// DETAILED_LIMIT, everyone but the avatars is a disc instead (crowdpoints.js).
 import * as THREE from 'three';
 import { Flag, Status } from './protocol.js';
 import { linearColour } from './colours.js';
 import { deckZByIndex } from './deckz.js';
 import { disposeLabel, makeLabel } from './labels.js';
+import { CrowdPoints } from './crowdpoints.js';
 
 const CROUCHED = 0.5; // of the standing height, while interrupted (bracing against the motion)
 const LABEL_LIFT = 0.35; // m above the head
+export const DETAILED_LIMIT = 200; // bodies drawn as capsules; beyond, discs (software GL: 1 us a triangle)
 
 /// The palette colour (linear RGB triple) of an agent, in the capture's order of precedence.
 export function bodyColour(palette, status, flags, group) {
@@ -41,6 +44,7 @@ export class Bodies {
     this.colourCache = new Map();
     this.matrix = new THREE.Matrix4();
     this.hidden = new THREE.Matrix4().makeScale(0, 0, 0);
+    this.crowd = new CrowdPoints(parent, 2.4 * radius);
   }
 
   setGroups(ofAgent) {
@@ -77,28 +81,47 @@ export class Bodies {
   }
 
   update(frame) {
-    this.ensureCapacity(frame.count);
+    const discs = frame.count > DETAILED_LIMIT;
+    let detailed = frame.count;
+    if (discs) {
+      detailed = 0;
+      for (let i = 0; i < frame.count; ++i) if (frame.flags[i] & Flag.AVATAR) ++detailed;
+    }
+    this.ensureCapacity(detailed);
+    if (discs) this.crowd.begin(frame.count);
+    else this.crowd.hide();
     const palette = this.scene.palette ?? {};
     const seen = new Set();
+    let n = 0;
     for (let i = 0; i < frame.count; ++i) {
       const id = frame.id[i];
       const status = frame.status[i];
       const flags = frame.flags[i];
       const z = deckZByIndex(this.scene, frame.deck[i]);
+      const rgb = bodyColour(palette, status, flags, this.groupOf[id]);
+      if (discs && !(flags & Flag.AVATAR)) {
+        if (status !== Status.REMOVED) {
+          const chest = status === Status.INTERRUPTED ? CROUCHED * 0.6 : 0.6;
+          this.crowd.add(frame.x[i], frame.y[i], z + chest * this.height, rgb);
+        }
+        continue;
+      }
       if (status === Status.REMOVED) {
-        this.mesh.setMatrixAt(i, this.hidden);
+        this.mesh.setMatrixAt(n, this.hidden);
       } else {
         const squash = status === Status.INTERRUPTED && !(flags & Flag.AVATAR) ? CROUCHED : 1;
         this.matrix.makeScale(1, 1, squash).setPosition(frame.x[i], frame.y[i], z);
-        this.mesh.setMatrixAt(i, this.matrix);
+        this.mesh.setMatrixAt(n, this.matrix);
       }
-      this.mesh.setColorAt(i, this.colour(bodyColour(palette, status, flags, this.groupOf[id])));
+      this.mesh.setColorAt(n, this.colour(rgb));
+      ++n;
       if (flags & Flag.AVATAR && status !== Status.REMOVED) {
         seen.add(id);
         this.placeLabel(id, frame.x[i], frame.y[i], z);
       }
     }
-    this.mesh.count = frame.count;
+    if (discs) this.crowd.end();
+    this.mesh.count = n;
     this.mesh.instanceMatrix.needsUpdate = true;
     if (this.mesh.instanceColor) this.mesh.instanceColor.needsUpdate = true;
     for (const [id, sprite] of this.labels) if (!seen.has(id)) this.dropLabel(id, sprite);
