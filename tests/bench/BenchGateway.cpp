@@ -104,6 +104,7 @@ json session_rate(std::uint32_t domain, int server_pid, double seconds) {
 struct BrowserFigures {
   std::uint64_t frames{0}, bytes{0};
   std::vector<double> latency_ms;
+  double first_ms{0}, last_ms{0};  // receipt of the first and last frame (CLOCK_MONOTONIC)
 };
 
 void read_as_browser(std::uint16_t port, const std::string& target, const std::atomic<bool>& stop, BrowserFigures& out) {
@@ -114,8 +115,9 @@ void read_as_browser(std::uint16_t port, const std::string& target, const std::a
     if (!m->binary) continue;
     const double at = monotonic_ms();
     const auto f = test::decode_browser_frame(m->data);
-    ++out.frames;
-    out.bytes += m->data.size();
+    if (out.frames++ == 0) out.first_ms = at;
+    else out.bytes += m->data.size();  // what came after the first frame, over the time after it
+    out.last_ms = at;
     out.latency_ms.push_back(at - f.server_ms);
   }
 }
@@ -162,8 +164,9 @@ json run_case(std::size_t n, int browsers, double seconds, double rate, bool pag
   json per_browser = json::array();
   std::vector<double> all_latency;
   for (const auto& f : figures) {
-    per_browser.push_back({{"frames_per_s", static_cast<double>(f.frames) / (seconds + 2.0)},
-                           {"MB_per_s", static_cast<double>(f.bytes) / 1e6 / (seconds + 2.0)}});
+    const double span = (f.last_ms - f.first_ms) / 1e3;
+    per_browser.push_back({{"frames_per_s", f.frames > 1 ? static_cast<double>(f.frames - 1) / span : 0.0},
+                           {"MB_per_s", f.frames > 1 ? static_cast<double>(f.bytes) / 1e6 / span : 0.0}});
     all_latency.insert(all_latency.end(), f.latency_ms.begin(), f.latency_ms.end());
   }
   out["browsers_got"] = per_browser;
