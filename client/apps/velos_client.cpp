@@ -14,6 +14,7 @@
 #include "client/session/SessionClient.hpp"
 #include "common/app/CliMain.hpp"
 #include "idl/transport/AgentCodes.hpp"
+#include "idl/transport/Names.hpp"
 
 using namespace velos;
 using Clock = std::chrono::steady_clock;
@@ -35,16 +36,6 @@ struct Options {
   double join_timeout{10.0};
 };
 
-const char* status_name(SessionStatus s) {
-  switch (s) {
-    case SessionStatus::SESSION_WAITING: return "waiting";
-    case SessionStatus::SESSION_RUNNING: return "running";
-    case SessionStatus::SESSION_PAUSED: return "paused";
-    case SessionStatus::SESSION_FINISHED: return "finished";
-  }
-  return "unknown";
-}
-
 void print_follow_line(const client::SessionView& v, const client::WholeFrame& f) {
   std::size_t moving = 0, arrived = 0, mii = 0, avatars = 0;
   for (const auto& a : f.agents) {
@@ -59,7 +50,7 @@ void print_follow_line(const client::SessionView& v, const client::WholeFrame& f
   }
   const auto& s = v.session();
   std::printf("t=%.1fs tick=%llu %s agents=%zu moving=%zu mii=%zu arrived=%zu avatars=%zu participants=%zu\n", f.sim_time,
-              static_cast<unsigned long long>(f.tick), s ? status_name(s->status()) : "?", f.agents.size() - avatars, moving,
+              static_cast<unsigned long long>(f.tick), s ? transport::session_status_name(s->status()) : "?", f.agents.size() - avatars, moving,
               mii, arrived, avatars, s ? s->participants().size() : std::size_t{0});
   std::fflush(stdout);
 }
@@ -148,7 +139,7 @@ int run(const Options& o) {
   if (!client.last_rejection().empty()) j["last_rejection"] = client.last_rejection();
   if (const auto& s = client.view().session()) {
     j["scene"] = s->scene();
-    j["status"] = status_name(s->status());
+    j["status"] = transport::session_status_name(s->status());
     j["final_tick"] = s->tick();
     j["sim_time_s"] = s->sim_time();
     j["agents"] = s->agents();

@@ -15,6 +15,17 @@ inline const char* role_name(Role r) {
   return "unknown";
 }
 
+/// "waiting", "running", "paused", "finished".
+inline const char* session_status_name(SessionStatus s) {
+  switch (s) {
+    case SessionStatus::SESSION_WAITING: return "waiting";
+    case SessionStatus::SESSION_RUNNING: return "running";
+    case SessionStatus::SESSION_PAUSED: return "paused";
+    case SessionStatus::SESSION_FINISHED: return "finished";
+  }
+  return "unknown";
+}
+
 /// "door_opened", "mii_started", ...: the kind without EVENT_, in lower case (recordings, the web page).
 inline const char* event_kind_name(EventKind k) {
   switch (k) {

@@ -15,16 +15,6 @@ namespace {
 
 using nlohmann::json;
 
-const char* status_name(SessionStatus s) {
-  switch (s) {
-    case SessionStatus::SESSION_WAITING: return "waiting";
-    case SessionStatus::SESSION_RUNNING: return "running";
-    case SessionStatus::SESSION_PAUSED: return "paused";
-    case SessionStatus::SESSION_FINISHED: return "finished";
-  }
-  return "unknown";
-}
-
 template <typename T>
 void put(std::string& out, std::size_t at, T v) {
   std::memcpy(out.data() + at, &v, sizeof v);  // x86-64 and every browser's DataView: little-endian
@@ -76,7 +66,7 @@ std::string session_message(const SessionInfo& s) {
   for (const auto& p : s.participants())
     participants.push_back({{"id", p.id()}, {"name", p.name()}, {"role", transport::role_name(p.role())}, {"avatar", p.avatar()}});
   return dump({{"type", "session"}, {"scene", s.scene()}, {"case", s.scene_case()}, {"seed", s.seed()}, {"dt", s.dt()},
-               {"tick", s.tick()}, {"sim_time", s.sim_time()}, {"status", status_name(s.status())}, {"agents", s.agents()},
+               {"tick", s.tick()}, {"sim_time", s.sim_time()}, {"status", transport::session_status_name(s.status())}, {"agents", s.agents()},
                {"arrived", s.arrived()}, {"speed", s.speed()}, {"hs", s.hs()}, {"tp", s.tp()}, {"heading", s.heading()},
                {"participants", participants}});
 }
