@@ -12,6 +12,7 @@ set(VELOS_WEB_TESTS
   designer_pause
   observer_refused
   bad_input
+  crowd_discs
   click_go
   replay
 )

@@ -60,7 +60,8 @@ export class WebSession {
   }
 
   /// replay: record a whole session first and serve the recording (velos-gateway --recording).
-  async start({ serverArgs = [], replay = false } = {}) {
+  /// scene: a scene file or folder instead of scenes/ropax-deck5-session.
+  async start({ serverArgs = [], replay = false, scene: sceneFile = null } = {}) {
     mustExist(CHROMIUM, 'Chromium');
     const server = mustExist(path.join(this.build, 'server/velos-server'), 'velos-server');
     const gateway = mustExist(path.join(this.build, 'server/velos-gateway'), 'velos-gateway');
@@ -70,7 +71,7 @@ export class WebSession {
     const invites = path.join(this.dir, 'invites.yaml');
     fs.writeFileSync(invites, 'invites:\n' + ROLES.map((r) => `  - {token: ${this.tokens[r]}, name: "${NAMES[r]}", role: ${r}}\n`).join(''));
 
-    const scene = path.join(this.source, 'scenes/ropax-deck5-session');
+    const scene = sceneFile ?? path.join(this.source, 'scenes/ropax-deck5-session');
     const common = ['--listen', '127.0.0.1:0', '--invites', invites, '--web-root', this.webRoot];
     if (replay) {
       // A whole session recorded as fast as it steps, then served as a replay (no DDS).
