@@ -148,6 +148,8 @@ TEST(SessionClients, BadInputsAreRejectedWithReasons) {
   expect_rejected(pax, [&] { return pax.crew(CrewActionKind::CREW_OPEN_DOOR, "D3"); }, "may not act as crew");
   expect_rejected(pax, [&] { return pax.control(ControlKind::CONTROL_PAUSE); }, "only a designer");
   expect_rejected(obs, [&] { return obs.move(1.0, 0.0); }, "has no avatar");
+  // What the gateway stops for a browser, the server stops for any client (web_observer_refused).
+  expect_rejected(obs, [&] { return obs.control(ControlKind::CONTROL_PAUSE); }, "only a designer");
   // The server went on: a designer starts it, and the passenger's good input moves its avatar.
   client::SessionClient boss(p);
   ASSERT_TRUE(boss.join("boss", Role::ROLE_DESIGNER, 20s)) << boss.failure();
