@@ -126,7 +126,7 @@ target_compile_definitions(velos_test_web_support PRIVATE VELOS_SERVER="$<TARGET
   VELOS_GATEWAY="$<TARGET_FILE:velos-gateway>")
 velos_warnings(velos_test_web_support)
 velos_test(test_gateway_unit unit SOURCES unit/gateway/TestBrowserCommand.cpp unit/gateway/TestBrowserMessages.cpp
-  unit/gateway/TestInvites.cpp LIBS velos_gateway assimp::assimp)
+  unit/gateway/TestInvites.cpp unit/gateway/TestRecordingPlayer.cpp LIBS velos_gateway assimp::assimp)
 velos_test(test_gateway integration TIMEOUT 240 SOURCES integration/TestGateway.cpp
   LIBS velos_test_web_support SQLite::SQLite3 nlohmann_json::nlohmann_json)
 target_compile_definitions(test_gateway PRIVATE VELOS_GATEWAY="$<TARGET_FILE:velos-gateway>")

@@ -31,9 +31,10 @@ RecordingPlayer::RecordingPlayer(const std::filesystem::path& file)
   if (frames_.empty()) throw std::runtime_error(file.string() + ": the recording has no frame to replay");
   std::uint32_t event_run = 0;
   for (const Event& e : reader_->events()) {
+    // The server makes the new run, then says so: a reset is the first event of its run, at 0.
+    if (e.kind() == EventKind::EVENT_RESET) ++event_run;
     const double base = event_run < run_offset.size() ? run_offset[event_run] : run_offset.back();
     events_.emplace_back(base + e.sim_time(), e);
-    if (e.kind() == EventKind::EVENT_RESET) ++event_run;  // what follows is in the next run
   }
   std::stable_sort(events_.begin(), events_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   const auto ships = reader_->ships();
@@ -41,7 +42,9 @@ RecordingPlayer::RecordingPlayer(const std::filesystem::path& file)
 }
 
 std::size_t RecordingPlayer::index_at(double t) const {
-  const auto it = std::upper_bound(frames_.begin(), frames_.end(), t, [](double v, const Frame& f) { return v < f.time; });
+  // A frame's time is a sum of ticks in floating point: a seek to it exactly must land on it.
+  const double at = t + 1e-9;
+  const auto it = std::upper_bound(frames_.begin(), frames_.end(), at, [](double v, const Frame& f) { return v < f.time; });
   return it == frames_.begin() ? 0 : static_cast<std::size_t>(it - frames_.begin()) - 1;
 }
 
