@@ -414,3 +414,22 @@ TEST(Gateway, ASlowBrowserGetsFewerFramesAndSlowsNobody) {
   EXPECT_GT(std::stoul(m[2]), 0u) << "the stalled browser was sent every frame: " << m[0];
 
 }
+
+TEST(Gateway, JoinsTheSessionOfItsPartitionOnly) {
+  // Two sessions on one domain, kept apart by partitions: the gateway sees and acts in its own.
+  const auto dir = velos::test::fresh_dir("gateway-partition-other");
+  const std::string domain = std::to_string(velos::test::domain::kGatewayPartition);
+  velos::test::Process other({VELOS_SERVER, VELOS_SOURCE_DIR "/scenes/ropax-deck5", "--domain", domain, "--partition", "yard-b"}, dir);
+  LiveGatewayOptions o = session_on(velos::test::domain::kGatewayPartition);
+  o.server_args.insert(o.server_args.end(), {"--partition", "yard-a"});
+  o.gateway_args = {"--partition", "yard-a"};
+  LiveGateway g("gateway-partition", o);
+  const auto [status, body] = velos::test::http_get(g.port(), "/api/scene?token=" + g.token("observer"));
+  ASSERT_EQ(status, 200u);
+  EXPECT_EQ(json::parse(body)["name"], "ropax-deck5-session");
+  WebSocketClient crew(g.port(), g.ws_target("crew"));
+  ASSERT_EQ(joined(crew)["type"], "joined");
+  EXPECT_EQ(next_frame(crew).agents.size(), 17u) << "16 people and the crew's avatar, not the other session's crowd";
+  crew.send_text(R"({"type":"crew","action":"open_door","name":"D3"})");
+  EXPECT_TRUE(read_until(crew, [&](const auto& m) { return is_type(m, "event") && text_of(m)["kind"] == "door_opened"; }, 5s));
+}

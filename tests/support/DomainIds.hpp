@@ -27,6 +27,7 @@ inline constexpr std::uint32_t kGatewayTokens = 120;
 inline constexpr std::uint32_t kGatewayTls = 121;
 inline constexpr std::uint32_t kGatewayReplay = 122;
 inline constexpr std::uint32_t kGatewaySlowReader = 123;
+inline constexpr std::uint32_t kGatewayPartition = 124;
 inline constexpr std::uint32_t kGatewayBench = 191;
 // The browser tests (tests/web/) take theirs from 150..189.
 inline constexpr std::uint32_t kSessionBench = 190;
