@@ -137,11 +137,6 @@ void Gateway::schedule_poll() {
   });
 }
 
-void Gateway::broadcast_text(const std::string& text) {
-  const auto shared = share(text);
-  for (auto& [id, b] : browsers_) b.link->send_text(shared);
-}
-
 void Gateway::session_changed(const SessionInfo& info) {
   if (info.seed() != groups_seed_) {
     groups_seed_ = info.seed();

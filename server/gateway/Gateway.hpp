@@ -72,7 +72,6 @@ class Gateway final : public Hub {
   void replay_command(Browser& b, const ReplayCommand& c);
   [[nodiscard]] bool replaying() const { return player_ != nullptr; }
   void schedule_poll();
-  void broadcast_text(const std::string& text);
   void session_changed(const SessionInfo& info);
   HttpAnswer file(const std::string& name) const;
   void seated(std::uint64_t browser, std::shared_ptr<BrowserSeat> seat);
