@@ -13,6 +13,7 @@ set(VELOS_WEB_TESTS
   observer_refused
   bad_input
   crowd_discs
+  crew_and_designer_actions
   click_go
   replay
 )
