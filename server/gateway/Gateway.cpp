@@ -97,14 +97,13 @@ Gateway::Gateway(GatewayOptions options) : options_(std::move(options)), poll_ti
   else if (scene_file.empty() || !std::filesystem::exists(scene_file))
     throw std::runtime_error("the scene (" + scene_file.string() + ") is not on this host: give --scene");
   assets_ = make_scene_assets(scene_file, case_name);
-  groups_ = agent_groups(assets_.scene, groups_seed_);
-  groups_message_ = share(groups_message(groups_seed_, groups_));
+  groups_message_ = share(groups_message(groups_seed_, agent_groups(assets_.scene, groups_seed_)));
   web_ = std::make_unique<WebServer>(io_, *this, options_.web);
 }
 
 Gateway::~Gateway() {
   for (auto& [id, b] : browsers_)
-    if (b.seat) seats_.retire(std::move(b.seat));
+    if (b.seat) off_loop_.retire(std::move(b.seat));
 }
 
 std::string Gateway::url() const {
@@ -138,12 +137,16 @@ void Gateway::schedule_poll() {
 }
 
 void Gateway::session_changed(const SessionInfo& info) {
-  if (info.seed() != groups_seed_) {
-    groups_seed_ = info.seed();
-    groups_ = agent_groups(assets_.scene, groups_seed_);
-    groups_message_ = share(groups_message(groups_seed_, groups_));
-    for (auto& [id, b] : browsers_) b.link->send_text(groups_message_);
-  }
+  if (info.seed() == groups_seed_) return;
+  groups_seed_ = info.seed();
+  off_loop_.run([this, seed = groups_seed_] {
+    auto message = share(groups_message(seed, agent_groups(assets_.scene, seed)));  // assets_ is not changed after the start
+    boost::asio::post(io_, [this, seed, message] {
+      if (seed != groups_seed_) return;  // another reset came meanwhile
+      groups_message_ = message;
+      for (auto& [id, b] : browsers_) b.link->send_text(groups_message_);
+    });
+  });
 }
 
 void Gateway::poll() {
@@ -277,7 +280,7 @@ void Gateway::opened(const std::shared_ptr<BrowserLink>& link, const Invite& who
   if (!last_session_.empty()) link->offer(BrowserLink::Slot::Session, share(last_session_));
   link->send_history({history_.begin(), history_.end()});
   browsers_.emplace(link->id(), std::move(b));
-  seats_.run([this, id = link->id(), who, session = options_.session] {
+  off_loop_.run([this, id = link->id(), who, session = options_.session] {
     std::shared_ptr<BrowserSeat> seat;
     std::string why;
     try {
@@ -333,7 +336,7 @@ void Gateway::report(const Browser& b, const char* how) {
 
 void Gateway::seated(std::uint64_t browser, std::shared_ptr<BrowserSeat> seat) {
   const auto it = browsers_.find(browser);
-  if (it == browsers_.end()) return seats_.retire(std::move(seat));  // it left before its seat was made
+  if (it == browsers_.end()) return off_loop_.retire(std::move(seat));  // it left before its seat was made
   Browser& b = it->second;
   b.seat = std::move(seat);
   for (const auto& c : b.early)
@@ -345,7 +348,7 @@ void Gateway::closed(BrowserLink& link) {
   const auto it = browsers_.find(link.id());
   if (it == browsers_.end()) return;
   report(it->second, "left");
-  if (it->second.seat) seats_.retire(std::move(it->second.seat));
+  if (it->second.seat) off_loop_.retire(std::move(it->second.seat));
   browsers_.erase(it);
 }
 

@@ -21,7 +21,7 @@
 #include "server/gateway/Invites.hpp"
 #include "server/gateway/RecordingPlayer.hpp"
 #include "server/gateway/SceneAssets.hpp"
-#include "server/gateway/SeatWorker.hpp"
+#include "server/gateway/OffLoopWorker.hpp"
 #include "server/gateway/WebServer.hpp"
 
 namespace velos::gateway {
@@ -59,7 +59,7 @@ class Gateway final : public Hub {
  private:
   struct Browser {
     std::shared_ptr<BrowserLink> link;
-    std::shared_ptr<BrowserSeat> seat;  ///< live sessions; made on SeatWorker's thread
+    std::shared_ptr<BrowserSeat> seat;  ///< live sessions; made off the io thread (OffLoopWorker)
     Invite who;
     ReplayCursor cursor;                ///< replays
     std::vector<BrowserCommand> early;  ///< inputs that came before its seat was made (at most BrowserSeat::kMaxWaiting)
@@ -84,12 +84,11 @@ class Gateway final : public Hub {
   std::unique_ptr<RecordingPlayer> player_;              // replays
   std::chrono::steady_clock::time_point last_poll_{};
   SceneAssets assets_;
-  std::vector<std::uint16_t> groups_;
   std::uint64_t groups_seed_{0};
   std::shared_ptr<const std::string> groups_message_;
   std::unique_ptr<WebServer> web_;
   std::map<std::uint64_t, Browser> browsers_;
-  SeatWorker seats_;  // after browsers_: ends before them, so no seat it makes outlives the gateway
+  OffLoopWorker off_loop_;  // after browsers_: ends before them, so nothing it makes outlives the gateway
   boost::asio::steady_timer poll_timer_;
   const std::atomic<bool>* stop_{nullptr};
   std::uint64_t frames_seen_{0};

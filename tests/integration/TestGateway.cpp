@@ -223,6 +223,11 @@ TEST(Gateway, EachRoleDoesWhatItMayAndNoMore) {
   EXPECT_EQ(s1["tick"], s2["tick"]) << "the tick went on while paused";
   designer.send_text(R"({"type":"control","kind":"resume"})");
   ASSERT_TRUE(read_until(designer, [&](const auto& m) { return is_type(m, "session") && text_of(m)["status"] == "running"; }, 5s));
+  // A reset with a new seed makes the crowd again: every browser gets its populations anew.
+  designer.send_text(R"({"type":"control","kind":"reset","count":5})");
+  json groups;
+  ASSERT_TRUE(read_until(observer, [&](const auto& m) { return is_type(m, "groups") && text_of(m)["seed"] == 5 && (groups = text_of(m), true); }, 10s));
+  EXPECT_EQ(groups["of_agent"].size(), 16u);
 
   g.stop_server();
   // The server saw the passenger's moves and the crew's and designer's actions, and nothing of
@@ -231,6 +236,7 @@ TEST(Gateway, EachRoleDoesWhatItMayAndNoMore) {
   EXPECT_FALSE(column(g.recording(), "SELECT summary FROM inputs WHERE topic = 'velos/avatar' AND participant = " + p_id).empty());
   EXPECT_TRUE(column(g.recording(), "SELECT summary FROM inputs WHERE topic != 'velos/join' AND topic != 'velos/leave' AND participant = " + o_id).empty());
   EXPECT_EQ(column(g.recording(), "SELECT subject FROM events WHERE kind = 'door_opened'"), std::vector<std::string>{"D3"});
+  EXPECT_EQ(column(g.recording(), "SELECT detail FROM events WHERE kind = 'reset'"), std::vector<std::string>{"seed 5"});
   EXPECT_EQ(column(g.recording(), "SELECT kind FROM events WHERE kind = 'paused'").size(), 1u);
   (void)c;
   (void)d;

@@ -1,7 +1,8 @@
 #pragma once
-/// Makes and ends browsers' seats on a thread of its own, in the order asked: a DDS participant
-/// takes up to some 400 ms to make, and a seat's leave waits (up to 2 s) for the server's
-/// acknowledgement, neither of which the gateway's one io thread (every browser's frames) may wait for.
+/// What the gateway's one io thread (every browser's frames) must not wait for, done on a thread of
+/// its own in the order asked: making a browser's seat (a DDS participant takes up to some 400 ms),
+/// ending one (its leave waits up to 2 s for the server's acknowledgement), and the populations of
+/// a new seed (a run's start, made again).
 #include <condition_variable>
 #include <deque>
 #include <functional>
@@ -13,11 +14,11 @@
 
 namespace velos::gateway {
 
-class SeatWorker {
+class OffLoopWorker {
  public:
-  SeatWorker() : worker_([this] { work(); }) {}
+  OffLoopWorker() : worker_([this] { work(); }) {}
   /// Runs every job given so far, then stops.
-  ~SeatWorker() {
+  ~OffLoopWorker() {
     {
       std::lock_guard lock(mutex_);
       stop_ = true;
@@ -25,8 +26,8 @@ class SeatWorker {
     wake_.notify_one();
     worker_.join();
   }
-  SeatWorker(const SeatWorker&) = delete;
-  SeatWorker& operator=(const SeatWorker&) = delete;
+  OffLoopWorker(const OffLoopWorker&) = delete;
+  OffLoopWorker& operator=(const OffLoopWorker&) = delete;
 
   /// Runs `job` on the worker thread, after the jobs before it.
   void run(std::function<void()> job) {
