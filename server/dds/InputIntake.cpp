@@ -29,15 +29,7 @@ InputIntake::InputIntake(transport::Participant& p, IntakeOptions options)
       control_(p, transport::kControlTopic, transport::kInputQos) {}
 
 bool InputIntake::admit(std::uint32_t participant, Clock::time_point now) {
-  auto [it, fresh] = buckets_.try_emplace(participant, Bucket{options_.burst, now});
-  Bucket& b = it->second;
-  if (!fresh) {
-    b.tokens = std::min(options_.burst, b.tokens + options_.max_rate * std::chrono::duration<double>(now - b.at).count());
-    b.at = now;
-  }
-  if (b.tokens < 1.0) return false;
-  b.tokens -= 1.0;
-  return true;
+  return buckets_.try_emplace(participant, options_.max_rate, options_.burst, now).first->second.take(now);
 }
 
 std::string InputIntake::impostor(std::uint32_t participant, const eprosima::fastrtps::rtps::GuidPrefix_t& writer,

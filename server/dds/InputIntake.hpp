@@ -9,6 +9,7 @@
 
 #include <velosPubSubTypes.h>
 
+#include "common/app/TokenBucket.hpp"
 #include "idl/transport/Participant.hpp"
 #include "server/session/SessionHost.hpp"
 
@@ -56,11 +57,7 @@ class InputIntake {
   transport::Reader<AvatarInputPubSubType> avatar_;
   transport::Reader<CrewActionPubSubType> crew_;
   transport::Reader<SessionControlPubSubType> control_;
-  struct Bucket {
-    double tokens;
-    Clock::time_point at;
-  };
-  std::map<std::uint32_t, Bucket> buckets_;
+  std::map<std::uint32_t, app::TokenBucket> buckets_;
   std::map<std::uint32_t, Clock::time_point> last_heard_;
   std::map<std::string, eprosima::fastrtps::rtps::GuidPrefix_t> joined_from_;  // client key -> its DDS participant
 };

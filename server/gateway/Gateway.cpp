@@ -2,16 +2,16 @@
 
 #include <cctype>
 #include <cstdio>
-
-#include <boost/asio/post.hpp>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include <boost/asio/post.hpp>
+
 #include "common/scene/SceneError.hpp"
+#include "idl/transport/Names.hpp"
 #include "server/gateway/BrowserCommand.hpp"
 #include "server/gateway/BrowserMessages.hpp"
-#include "idl/transport/Names.hpp"
 
 namespace velos::gateway {
 
@@ -159,16 +159,18 @@ void Gateway::poll() {
 
 void Gateway::poll_live() {
   client::SessionView& view = *view_;
-  view.poll();
+  const bool arrived = view.poll();
   const auto now = BrowserSeat::Clock::now();
   if (view.session()) {
     const SessionInfo& info = *view.session();
-    std::string session = session_message(info);
-    if (session != last_session_) {
-      session_changed(info);
-      const auto shared = share(session);
-      for (auto& [id, b] : browsers_) b.link->offer(BrowserLink::Slot::Session, shared);
-      last_session_ = std::move(session);
+    if (arrived || last_session_.empty()) {  // most polls find nothing new: no message made then
+      std::string session = session_message(info);
+      if (session != last_session_) {
+        session_changed(info);
+        const auto shared = share(session);
+        for (auto& [id, b] : browsers_) b.link->offer(BrowserLink::Slot::Session, shared);
+        last_session_ = std::move(session);
+      }
     }
     for (auto& [id, b] : browsers_) {
       if (!b.seat) continue;

@@ -34,7 +34,7 @@ RecordingPlayer::RecordingPlayer(const std::filesystem::path& file)
     // The server makes the new run, then says so: a reset is the first event of its run, at 0.
     if (e.kind() == EventKind::EVENT_RESET) ++event_run;
     const double base = event_run < run_offset.size() ? run_offset[event_run] : run_offset.back();
-    events_.emplace_back(base + e.sim_time(), e);
+    events_.emplace_back(base + e.sim_time(), event_message(e));  // encoded once for every browser and every seek
   }
   std::stable_sort(events_.begin(), events_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   const auto ships = reader_->ships();
@@ -89,9 +89,12 @@ std::string RecordingPlayer::ship_message(std::size_t i) const {
 }
 
 std::vector<std::string> RecordingPlayer::events_between(double from, double to) const {
+  // Asked for at every poll of every playing browser: found by bisection, not by a walk.
+  const auto after = [](double v, const std::pair<double, std::string>& e) { return v < e.first; };
+  const auto first = std::upper_bound(events_.begin(), events_.end(), from, after);
+  const auto last = std::upper_bound(first, events_.end(), to, after);
   std::vector<std::string> out;
-  for (const auto& [t, e] : events_)
-    if (t > from && t <= to) out.push_back(event_message(e));
+  for (auto it = first; it < last; ++it) out.push_back(it->second);
   return out;
 }
 

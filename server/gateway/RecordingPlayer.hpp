@@ -45,7 +45,7 @@ class RecordingPlayer {
   };
   std::unique_ptr<server::SessionReader> reader_;
   std::vector<Frame> frames_;
-  std::vector<std::pair<double, Event>> events_;  // by time on the timeline
+  std::vector<std::pair<double, std::string>> events_;  // "event" messages, by time on the timeline
   std::vector<server::RecordedShip> ships_;       // as frames_, when recorded
   std::string scene_, case_;
   std::uint64_t seed_{0};

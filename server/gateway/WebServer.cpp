@@ -18,6 +18,8 @@
 #include <boost/beast/websocket.hpp>
 #include <boost/beast/websocket/ssl.hpp>
 
+#include "common/app/TokenBucket.hpp"
+
 namespace velos::gateway {
 
 namespace asio = boost::asio;
@@ -34,30 +36,12 @@ constexpr auto kHttpTimeout = std::chrono::seconds(30);
 constexpr std::size_t kHardMessageLimit = 1024 * 1024;  // bytes
 constexpr const char* kServerName = "velos-gateway";
 
-/// Messages a browser may send: a token bucket.
-class RateLimit {
- public:
-  RateLimit(double rate, double burst) : rate_(rate), burst_(burst), tokens_(burst) {}
-  bool take() {
-    const auto now = std::chrono::steady_clock::now();
-    tokens_ = std::min(burst_, tokens_ + rate_ * std::chrono::duration<double>(now - at_).count());
-    at_ = now;
-    if (tokens_ < 1.0) return false;
-    tokens_ -= 1.0;
-    return true;
-  }
-
- private:
-  double rate_, burst_, tokens_;
-  std::chrono::steady_clock::time_point at_{std::chrono::steady_clock::now()};
-};
-
 template <typename Stream>
 class WebSocketLink : public BrowserLink, public std::enable_shared_from_this<WebSocketLink<Stream>> {
  public:
   WebSocketLink(Stream stream, Hub& hub, Invite who, std::uint64_t id, const WebServerOptions& o)
       : ws_(std::move(stream)), wake_(ws_.get_executor()), hub_(hub), who_(std::move(who)), id_(id),
-        limit_(o.max_rate, o.burst), max_message_(o.max_message) {
+        limit_(o.max_rate, o.burst, std::chrono::steady_clock::now()), max_message_(o.max_message) {
     // Beast's own limit drops the connection at once, and browsers then see no close frame (1006):
     // a message over the protocol's limit is read (up to this hard one) and closed for properly.
     ws_.read_message_max(std::max<std::size_t>(o.max_message, kHardMessageLimit));
@@ -136,7 +120,7 @@ class WebSocketLink : public BrowserLink, public std::enable_shared_from_this<We
           close(CloseCode::TooBig, "message too big: over " + std::to_string(max_message_) + " bytes");
           continue;
         }
-        if (!limit_.take()) {
+        if (!limit_.take(std::chrono::steady_clock::now())) {
           close(CloseCode::Policy, "flooding: more than the allowed messages a second");
           continue;
         }
@@ -198,7 +182,7 @@ class WebSocketLink : public BrowserLink, public std::enable_shared_from_this<We
   Hub& hub_;
   Invite who_;
   std::uint64_t id_;
-  RateLimit limit_;
+  app::TokenBucket limit_;  // messages this browser may send
   std::size_t max_message_;  // bytes
   std::deque<std::shared_ptr<const std::string>> texts_;
   std::size_t history_left_{0};  // of texts_, how many are history (not bounded)

@@ -10,7 +10,7 @@ import { CrowdPoints } from './crowdpoints.js';
 
 const CROUCHED = 0.5; // of the standing height, while interrupted (bracing against the motion)
 const LABEL_LIFT = 0.35; // m above the head
-export const DETAILED_LIMIT = 200; // bodies drawn as capsules; beyond, discs (software GL: 1 us a triangle)
+const DETAILED_LIMIT = 200; // bodies drawn as capsules; beyond, discs (software GL: 1 us a triangle)
 
 /// The palette colour (linear RGB triple) of an agent, in the capture's order of precedence.
 export function bodyColour(palette, status, flags, group) {
