@@ -17,6 +17,7 @@ if(CCACHE_PROGRAM)
 endif()
 
 include(VelosWarnings)
+include(Sanitizers)
 
 # Every dependency is a Debian 12 package installed by tools/install-deps.sh.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -48,4 +49,7 @@ add_subdirectory(client)
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(VELOS_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

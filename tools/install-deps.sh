@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  g++ cmake make ninja-build pkg-config git ccache
+  g++ cmake make ninja-build pkg-config git ccache clang libclang-rt-14-dev
   # numerics, geometry, navigation
   libeigen3-dev libassimp-dev zlib1g-dev librecast-dev
   # DDS

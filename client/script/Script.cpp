@@ -501,7 +501,9 @@ class ScriptReader {
   /// Where the byte `offset` of scalar `node` is in the file: exact when the scalar is written on
   /// one line as it reads (plain, or quoted without escapes); the scalar's start otherwise.
   std::pair<int, int> column_of(const YAML::Node& node, std::size_t offset) const {
-    auto [line, column] = r_.where(node);
+    // Not a structured binding: clang 14 (the fuzz build) cannot capture one in the lambda below.
+    const std::pair<int, int> where = r_.where(node);
+    const int line = where.first, column = where.second;
     const int pos = node.Mark().pos;
     const std::string& s = node.Scalar();
     if (pos < 0 || line == 0 || static_cast<std::size_t>(pos) >= source_.size()) return {line, column};

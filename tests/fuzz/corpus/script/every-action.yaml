@@ -1,0 +1,16 @@
+- {at: 3, do: pause}
+- do: step 10
+- do: speed 2.5
+- do: reset seed 18446744073709551615
+- do: heading -90
+- do: block area -1 2 3.5 4e1 deck 5
+- do: unblock area 3.5 4e1 -1 2
+- do: guide group group-A to 4 0 deck 5
+- do: open door D3
+- do: move 0.5 -0.25
+- do: go to 6 6
+- do: halt
+- do: resume
+- wait until: not (finished or paused and running) and (tick>=10 or frames != 0)
+- expect: agents<=100 and moving>0 or interrupted==0 or waiting>1 or events>=0 or participants>1 or rejected==0
+- do: stop
