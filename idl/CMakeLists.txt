@@ -22,7 +22,8 @@ set_target_properties(velos_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # velos_dds: how the types travel: participants restricted to this host, typed endpoints.
 add_library(velos_dds STATIC)
-target_sources(velos_dds PRIVATE transport/Participant.cpp transport/Topics.cpp)
+target_sources(velos_dds PRIVATE transport/Participant.cpp transport/Topics.cpp transport/Invitation.cpp)
 target_include_directories(velos_dds PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(velos_dds PUBLIC velos_idl fastrtps fastcdr)
+# velos_common for the located errors of a bad invitation folder (and its YAML reader).
+target_link_libraries(velos_dds PUBLIC velos_idl fastrtps fastcdr velos_common)
 velos_warnings(velos_dds)

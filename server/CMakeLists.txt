@@ -12,9 +12,9 @@ velos_warnings(velos_session)
 add_library(velos_server STATIC)
 target_sources(velos_server PRIVATE
   dds/InputIntake.cpp dds/SessionPublisher.cpp dds/WireConvert.cpp
-  session/LiveSession.cpp session/Replay.cpp)
+  session/LiveSession.cpp session/Replay.cpp security/Roster.cpp)
 target_include_directories(velos_server PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(velos_server PUBLIC velos_session velos_dds)
+target_link_libraries(velos_server PUBLIC velos_session velos_dds PRIVATE OpenSSL::Crypto)
 velos_warnings(velos_server)
 
 # velos_sim_host: in-process runs and batches, their files, the SQLite recorder, the report.

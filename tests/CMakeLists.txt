@@ -1,8 +1,8 @@
 include(GoogleTest)
 
-add_library(velos_test_support STATIC support/Process.cpp support/TempFiles.cpp)
+add_library(velos_test_support STATIC support/Process.cpp support/TempFiles.cpp support/WireTap.cpp)
 target_include_directories(velos_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(velos_test_support PUBLIC velos_common)
+target_link_libraries(velos_test_support PUBLIC velos_common velos_dds)
 velos_warnings(velos_test_support)
 
 # velos_test(NAME LABEL [SERIAL] SOURCES... LIBS ...): one GoogleTest program; each TEST a CTest test
@@ -57,6 +57,10 @@ velos_test(test_sessions integration TIMEOUT 240
 add_dependencies(test_sessions velos-server velos-client velos-sim)
 velos_test(test_discovery integration TIMEOUT 120 SOURCES integration/TestDiscoveryServer.cpp LIBS velos_dds)
 add_dependencies(test_discovery velos-server velos-client)
+velos_test(test_security integration TIMEOUT 180 SOURCES integration/TestSecureSession.cpp LIBS velos_client velos_server)
+add_dependencies(test_security velos-server)
+velos_test(test_resume integration TIMEOUT 240 SOURCES integration/TestResumeSession.cpp LIBS velos_client velos_server)
+add_dependencies(test_resume velos-server)
 
 velos_test(test_verification verification TIMEOUT 300
   SOURCES verification/ship/TestAnalyticMotion.cpp verification/ship/TestMiiRate.cpp
@@ -125,7 +129,7 @@ add_library(velos_test_web_support STATIC support/WebSocketClient.cpp support/Li
 target_include_directories(velos_test_web_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(velos_test_web_support PUBLIC velos_test_support Boost::headers OpenSSL::SSL Threads::Threads)
 target_compile_definitions(velos_test_web_support PRIVATE VELOS_SERVER="$<TARGET_FILE:velos-server>"
-  VELOS_GATEWAY="$<TARGET_FILE:velos-gateway>")
+  VELOS_GATEWAY="$<TARGET_FILE:velos-gateway>" VELOS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 velos_warnings(velos_test_web_support)
 velos_test(test_gateway_unit unit SOURCES unit/gateway/TestBrowserCommand.cpp unit/gateway/TestBrowserMessages.cpp
   unit/gateway/TestInvites.cpp unit/gateway/TestRecordingPlayer.cpp LIBS velos_gateway assimp::assimp)

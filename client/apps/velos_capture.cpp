@@ -11,6 +11,7 @@
 
 #include "client/capture/LiveTimeline.hpp"
 #include "common/app/CliMain.hpp"
+#include "idl/transport/Invitation.hpp"
 #include "idl/transport/Participant.hpp"
 #include "render/gl/Renderer.hpp"
 #include "render/output/VideoWriter.hpp"
@@ -35,6 +36,7 @@ struct Options {
   int domain{-1};
   std::string partition, transport{"shm"}, discovery_server;
   std::string name{"capture"};
+  std::string secure;
   double join_timeout{20.0};
   double idle_timeout{30.0};
   bool quiet{false};
@@ -93,6 +95,13 @@ int run(const Options& o) {
     transport::parse_transport(o.transport, po.transport);
     po.partition = o.partition;
     po.discovery_server = o.discovery_server;
+    if (!o.secure.empty()) {
+      const transport::Invitation inv = transport::load_invitation(o.secure);
+      if (inv.role != "observer")
+        throw scene::InputError(o.secure, 0, 0, "the invitation of a " + inv.role + "; a capture joins as an observer",
+                                "an observer's invitation folder (velos-invite add DIR NAME observer)");
+      po.security = inv.files;
+    }
     participant = std::make_unique<transport::Participant>(po);
     session = std::make_unique<client::LiveTimeline>(*participant, o.name, std::chrono::milliseconds(static_cast<long>(o.join_timeout * 1000)),
                                                       scene_override);
@@ -193,6 +202,9 @@ int main(int argc, char** argv) {
   app.add_option("--transport", o.transport, "shm (shared memory, default) or udp-localhost")->check(CLI::IsMember({"shm", "udp-localhost"}));
   app.add_option("--discovery-server", o.discovery_server, "Discover the live session through a Discovery Server at HOST:PORT");
   app.add_option("--name", o.name, "Observer name in the live session (default capture)");
+  app.add_option("--secure", o.secure, "Capture a secure session (DDS Security) with an observer's invitation folder "
+                                       "(velos-invite add DIR NAME observer; docs/security.md)")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--join-timeout", o.join_timeout, "Give up joining a live session after this many s (default 20)")->check(CLI::Range(0.1, 3600.0));
   app.add_option("--idle-timeout", o.idle_timeout, "End a live capture when nothing arrived for this many s (default 30)")
       ->check(CLI::Range(0.1, 86400.0));

@@ -14,6 +14,7 @@
 #include "client/session/SessionClient.hpp"
 #include "common/app/CliMain.hpp"
 #include "idl/transport/AgentCodes.hpp"
+#include "idl/transport/Invitation.hpp"
 #include "idl/transport/Names.hpp"
 
 using namespace velos;
@@ -34,6 +35,8 @@ struct Options {
   bool reliable{false};
   double timeout{120.0};
   double join_timeout{10.0};
+  std::string secure;
+  bool name_given{false}, role_given{false};
 };
 
 void print_follow_line(const client::SessionView& v, const client::WholeFrame& f) {
@@ -55,7 +58,20 @@ void print_follow_line(const client::SessionView& v, const client::WholeFrame& f
   std::fflush(stdout);
 }
 
-int run(const Options& o) {
+int run(Options o) {
+  std::optional<transport::Invitation> invitation;
+  if (!o.secure.empty()) {
+    invitation = transport::load_invitation(o.secure);
+    if (!invitation->person_role())
+      throw scene::InputError(o.secure, 0, 0, "the invitation of the " + invitation->role + ", not of a person",
+                              "a person's invitation folder (velos-invite add DIR NAME ROLE)");
+    // The invitation says who and what; the server refuses another role anyway.
+    if (o.role_given && o.role != invitation->role)
+      throw scene::InputError(o.secure, 0, 0, "this invitation is a " + invitation->role + "'s, not a " + o.role + "'s",
+                              "--role " + invitation->role + " (or no --role), or a " + o.role + "'s invitation");
+    if (!o.name_given) o.name = invitation->name;
+    if (!o.role_given) o.role = invitation->role;
+  }
   Role role{};
   client::parse_role(o.role, role);
   std::optional<client::script::Script> script;
@@ -67,6 +83,7 @@ int run(const Options& o) {
   transport::parse_transport(o.transport, po.transport);
   po.discovery_server = o.discovery_server;
   po.partition = o.partition;
+  if (invitation) po.security = invitation->files;
   transport::Participant participant(po);
   client::ViewOptions vo;
   vo.reliable_frames = o.reliable;
@@ -161,9 +178,15 @@ int main(int argc, char** argv) {
                "velos-client"};
   Options o;
   app.add_option("--domain", o.domain, "DDS domain id of the session (0..232)")->check(CLI::Range(0, 232));
-  app.add_option("--name", o.name, "Participant name");
-  app.add_option("--role", o.role, "observer, designer, crew or passenger")
-      ->check(CLI::IsMember({"observer", "designer", "crew", "passenger"}));
+  app.add_option("--name", o.name, "Participant name (in a secure session the server uses the invitation's)")
+      ->each([&](const std::string&) { o.name_given = true; });
+  app.add_option("--role", o.role, "observer, designer, crew or passenger (default: observer, or the invitation's)")
+      ->check(CLI::IsMember({"observer", "designer", "crew", "passenger"}))
+      ->each([&](const std::string&) { o.role_given = true; });
+  app.add_option("--secure", o.secure,
+                 "Join a secure session (DDS Security) with this invitation folder of tools/velos-invite "
+                 "(velos-invite add DIR NAME ROLE makes DIR/people/NAME; docs/security.md)")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--transport", o.transport, "shm (shared memory) or udp-localhost")
       ->check(CLI::IsMember({"shm", "udp-localhost"}));
   app.add_option("--partition", o.partition,

@@ -21,15 +21,26 @@ std::string make_client_key() {
 }
 
 SessionInputs::SessionInputs(transport::Participant& p, std::string key)
-    : join_(p, transport::kJoinTopic, transport::kJoinWriterQos),
-      leave_(p, transport::kLeaveTopic, transport::kInputQos),
+    : participant_(p),
+      join_(p, transport::kJoinTopic, transport::kJoinWriterQos),
+      leave_(p, transport::kLeaveTopic, transport::kInputWriterQos),
       heartbeat_(p, transport::kHeartbeatTopic, transport::kHeartbeatQos),
-      avatar_writer_(p, transport::kAvatarTopic, transport::kInputQos),
-      crew_(p, transport::kCrewTopic, transport::kInputQos),
-      control_(p, transport::kControlTopic, transport::kInputQos),
-      key_(std::move(key)) {}
+      key_(std::move(key)) {
+  if (!p.secure()) make_writers(true, true, true);
+}
+
+void SessionInputs::make_writers(bool avatar, bool crew, bool control) {
+  if (avatar && !avatar_writer_)
+    avatar_writer_ = std::make_unique<transport::Writer<AvatarInputPubSubType>>(participant_, transport::kAvatarTopic, transport::kInputWriterQos);
+  if (crew && !crew_) crew_ = std::make_unique<transport::Writer<CrewActionPubSubType>>(participant_, transport::kCrewTopic, transport::kInputWriterQos);
+  if (control && !control_)
+    control_ = std::make_unique<transport::Writer<SessionControlPubSubType>>(participant_, transport::kControlTopic, transport::kInputWriterQos);
+}
 
 bool SessionInputs::join(const std::string& name, Role role) {
+  // What each role's permissions let it publish (tools/velos-invite writes the same).
+  if (participant_.secure())
+    make_writers(role != Role::ROLE_OBSERVER, role == Role::ROLE_CREW || role == Role::ROLE_DESIGNER, role == Role::ROLE_DESIGNER);
   Join j;
   j.client(key_);
   j.name(name);
@@ -39,8 +50,8 @@ bool SessionInputs::join(const std::string& name, Role role) {
 
 bool SessionInputs::wait_for_server(std::chrono::milliseconds timeout) {
   // Inputs are volatile: one written before the server's reader matched would be lost.
-  return transport::wait_until([&] { return avatar_writer_.matched() > 0 && crew_.matched() > 0 && control_.matched() > 0 &&
-                                            leave_.matched() > 0; },
+  auto matched = [](const auto& w) { return !w || w->matched() > 0; };
+  return transport::wait_until([&] { return matched(avatar_writer_) && matched(crew_) && matched(control_) && leave_.matched() > 0; },
                                timeout);
 }
 
@@ -63,7 +74,8 @@ bool SessionInputs::avatar_input(AvatarMode mode, double x, double y) {
   a.mode(mode);
   a.x(x);
   a.y(y);
-  return avatar_writer_.write(a);
+  if (!avatar_writer_) return false;
+  return write_or_hold([this, a]() mutable { return avatar_writer_->write(a); });
 }
 
 bool SessionInputs::crew(CrewActionKind kind, const std::string& name, double x0, double y0, double x1, double y1,
@@ -78,7 +90,8 @@ bool SessionInputs::crew(CrewActionKind kind, const std::string& name, double x0
   c.x1(x1);
   c.y1(y1);
   c.deck(deck);
-  return crew_.write(c);
+  if (!crew_) return false;
+  return write_or_hold([this, c]() mutable { return crew_->write(c); });
 }
 
 bool SessionInputs::control(ControlKind kind, std::uint64_t count, double a, double b) {
@@ -89,7 +102,43 @@ bool SessionInputs::control(ControlKind kind, std::uint64_t count, double a, dou
   c.count(count);
   c.a(a);
   c.b(b);
-  return control_.write(c);
+  if (!control_) return false;
+  return write_or_hold([this, c]() mutable { return control_->write(c); });
+}
+
+std::array<int, 4> SessionInputs::matched_ever() const {
+  auto ever = [](const auto& w) { return w ? w->matched_ever() : 0; };
+  return {leave_.matched_ever(), ever(avatar_writer_), ever(crew_), ever(control_)};
+}
+
+bool SessionInputs::new_server_matched() const {
+  // Each writer that exists has matched a reader since the old server's last session info.
+  const auto now = matched_ever();
+  const std::array<bool, 4> exists{true, avatar_writer_ != nullptr, crew_ != nullptr, control_ != nullptr};
+  for (std::size_t i = 0; i < now.size(); ++i)
+    if (exists[i] && now[i] <= matched_at_last_info_[i]) return false;
+  return true;
+}
+
+void SessionInputs::session_info_seen(std::uint64_t server_changes) {
+  if (server_changes != server_changes_) {
+    server_changes_ = server_changes;
+    reconnecting_ = true;
+    reconnect_deadline_ = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  }
+  if (reconnecting_ && (new_server_matched() || std::chrono::steady_clock::now() > reconnect_deadline_)) {
+    reconnecting_ = false;
+    for (auto& w : std::exchange(held_, {})) w();
+  }
+  if (!reconnecting_) matched_at_last_info_ = matched_ever();
+}
+
+bool SessionInputs::write_or_hold(std::function<bool()> write) {
+  if (reconnecting_) session_info_seen(server_changes_);
+  if (!reconnecting_) return write();
+  if (held_.size() >= kMaxHeld) return false;
+  held_.push_back(std::move(write));
+  return true;
 }
 
 void SessionInputs::heartbeat(std::uint64_t last_tick) {

@@ -3,7 +3,11 @@
 /// moves, crew actions and session control. Who it is (participant id, avatar) is learnt from the
 /// session's own list by whoever reads the session (SessionClient, or the gateway for a browser).
 #include <chrono>
+#include <array>
 #include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
 #include <string>
 
 #include <velosPubSubTypes.h>
@@ -20,6 +24,9 @@ class SessionInputs {
   explicit SessionInputs(transport::Participant& participant, std::string key = make_client_key());
 
   /// Writes the join (transient-local: it reaches the server even if written before discovery).
+  /// In a secure session it first makes the writers the role's permissions allow (an observer's
+  /// participant may not even create a SessionControl writer); otherwise every writer exists from
+  /// the start, and the server's checks refuse what the role may not do.
   bool join(const std::string& name, Role role);
   /// Blocks (up to `timeout`) until the server's readers of every input topic have matched.
   bool wait_for_server(std::chrono::milliseconds timeout);
@@ -39,7 +46,13 @@ class SessionInputs {
             double y1 = 0, std::int32_t deck = -1);
   bool control(ControlKind kind, std::uint64_t count = 0, double a = 0, double b = 0);
   /// Sends an avatar input as given (no check): for tests of the server's validation.
-  bool send(AvatarInput input) { return avatar_writer_.write(input); }
+  bool send(AvatarInput input) { return avatar_writer_ && avatar_writer_->write(input); }
+  /// Called with the reader's counts whenever session infos arrived. When the server changes (a
+  /// resumed one), inputs are held (at most kMaxHeld, for at most 10 s) until the new server's
+  /// readers have matched: inputs are volatile, and one written before would be lost.
+  void session_info_seen(std::uint64_t server_changes);
+  static constexpr std::size_t kMaxHeld = 64;
+  [[nodiscard]] bool reconnecting() const { return reconnecting_; }
   /// Sends a heartbeat if one is due (every 0.5 s while joined).
   void heartbeat(std::uint64_t last_tick);
 
@@ -49,18 +62,30 @@ class SessionInputs {
 
  private:
   bool avatar_input(AvatarMode mode, double x, double y);
+  void make_writers(bool avatar, bool crew, bool control);
+  [[nodiscard]] std::array<int, 4> matched_ever() const;
+  /// Writes now, or holds the write while reconnecting; false if it could not.
+  bool write_or_hold(std::function<bool()> write);
+  bool new_server_matched() const;
 
+  transport::Participant& participant_;
   transport::Writer<JoinPubSubType> join_;
   transport::Writer<LeavePubSubType> leave_;
   transport::Writer<HeartbeatPubSubType> heartbeat_;
-  transport::Writer<AvatarInputPubSubType> avatar_writer_;
-  transport::Writer<CrewActionPubSubType> crew_;
-  transport::Writer<SessionControlPubSubType> control_;
+  // Null where the role may not publish (secure sessions).
+  std::unique_ptr<transport::Writer<AvatarInputPubSubType>> avatar_writer_;
+  std::unique_ptr<transport::Writer<CrewActionPubSubType>> crew_;
+  std::unique_ptr<transport::Writer<SessionControlPubSubType>> control_;
   std::string key_;
   std::uint32_t id_{0};
   std::int32_t avatar_{-1};
   std::uint64_t seq_{0};
   std::chrono::steady_clock::time_point next_heartbeat_{};
+  std::uint64_t server_changes_{0};
+  std::array<int, 4> matched_at_last_info_{};
+  bool reconnecting_{false};
+  std::chrono::steady_clock::time_point reconnect_deadline_{};
+  std::vector<std::function<bool()>> held_;
 };
 
 }  // namespace velos::client

@@ -18,7 +18,12 @@ SessionView::SessionView(transport::Participant& participant, ViewOptions option
 bool SessionView::poll() {
   bool any = false;
   SessionInfo info;
-  while (session_reader_.take(info)) {
+  eprosima::fastdds::dds::SampleInfo sample;
+  while (session_reader_.take(info, sample)) {
+    const auto& from = sample.sample_identity.writer_guid().guidPrefix;
+    if (infos_ > 0 && from != server_) ++server_changes_;
+    server_ = from;
+    ++infos_;
     session_ = info;
     any = true;
   }

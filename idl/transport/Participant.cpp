@@ -1,10 +1,12 @@
 #include "idl/transport/Participant.hpp"
 
 #include <charconv>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
@@ -79,7 +81,7 @@ fdds::DomainParticipantQos host_only_qos(const ParticipantOptions& o) {
   } else {
     auto udp = std::make_shared<rtps::UDPv4TransportDescriptor>();
     udp->interfaceWhiteList = {"127.0.0.1"};
-    qos.transport().user_transports.push_back(udp);
+    qos.transport().user_transports.push_back(o.wrap_udp ? o.wrap_udp(udp) : udp);
     eprosima::fastrtps::rtps::Locator_t peer;
     peer.kind = LOCATOR_KIND_UDPv4;
     eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, 127, 0, 0, 1);
@@ -105,7 +107,7 @@ fdds::DomainParticipantQos discovery_client_qos(const ParticipantOptions& o,
   const bool loopback = server.ip == std::array<std::uint8_t, 4>{127, 0, 0, 1};
   auto udp = std::make_shared<rtps::UDPv4TransportDescriptor>();
   if (loopback) udp->interfaceWhiteList = {"127.0.0.1"};
-  qos.transport().user_transports.push_back(udp);
+  qos.transport().user_transports.push_back(o.wrap_udp ? o.wrap_udp(udp) : udp);
   // Naming our own unicast locator (port 0: Fast DDS picks it from the domain) keeps Fast DDS from
   // adding its default multicast one, so the participant does not even listen for multicast.
   // 0.0.0.0 stands for every interface.
@@ -133,7 +135,27 @@ fdds::DomainParticipantQos discovery_client_qos(const ParticipantOptions& o,
   return qos;
 }
 
-fdds::DomainParticipantQos participant_qos(const ParticipantOptions& o) {
+std::string file_uri(const std::filesystem::path& p) { return "file://" + std::filesystem::absolute(p).string(); }
+
+// The builtin plugins of DDS Security 1.1, as Fast DDS names their properties.
+void add_security(const SecurityFiles& f, fdds::DomainParticipantQos& qos) {
+  auto& props = qos.properties().properties();
+  auto add = [&](const char* name, const std::string& value) { props.emplace_back(name, value); };
+  add("dds.sec.auth.plugin", "builtin.PKI-DH");
+  add("dds.sec.auth.builtin.PKI-DH.identity_ca", file_uri(f.ca));
+  add("dds.sec.auth.builtin.PKI-DH.identity_certificate", file_uri(f.certificate));
+  add("dds.sec.auth.builtin.PKI-DH.private_key", file_uri(f.private_key));
+  if (!f.crl.empty()) add("dds.sec.auth.builtin.PKI-DH.identity_crl", file_uri(f.crl));
+  add("dds.sec.access.plugin", "builtin.Access-Permissions");
+  add("dds.sec.access.builtin.Access-Permissions.permissions_ca", file_uri(f.ca));
+  add("dds.sec.access.builtin.Access-Permissions.governance", file_uri(f.governance));
+  add("dds.sec.access.builtin.Access-Permissions.permissions", file_uri(f.permissions));
+  add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+  // Participant announcements are never encrypted (DDS Security 1.1, 8.8.2): no name in them.
+  qos.name("velos");
+}
+
+fdds::DomainParticipantQos discovery_qos(const ParticipantOptions& o) {
   // Left to itself, Fast DDS turns a participant with simple discovery into a client of the
   // servers in ROS_DISCOVERY_SERVER but keeps our host-only transports: over shared memory it then
   // reaches neither the server nor anyone else. So read the variable here and make a real client.
@@ -152,17 +174,46 @@ fdds::DomainParticipantQos participant_qos(const ParticipantOptions& o) {
   return discovery_client_qos(o, server);
 }
 
+fdds::DomainParticipantQos participant_qos(const ParticipantOptions& o) {
+  fdds::DomainParticipantQos qos = discovery_qos(o);
+  if (o.security) add_security(*o.security, qos);
+  return qos;
+}
+
 }  // namespace
+
+// Without a listener for it, Fast DDS does not say when it refuses a participant.
+class Participant::SecurityListener : public fdds::DomainParticipantListener {
+ public:
+  explicit SecurityListener(std::string who) : who_(std::move(who)) {}
+  void onParticipantAuthentication(fdds::DomainParticipant*,
+                                   eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    if (info.status != eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) return;
+    ++refused;
+    std::fprintf(stderr, "%s: refused a DDS participant that did not authenticate with this session's certificates\n",
+                 who_.c_str());
+  }
+  std::atomic<int> refused{0};
+
+ private:
+  std::string who_;
+};
+
+int Participant::refused_participants() const { return listener_ ? listener_->refused.load() : 0; }
 
 Participant::Participant(const ParticipantOptions& options) {
   if (options.domain > 232) throw std::invalid_argument("DDS domain id must be in 0..232");
   const fdds::DomainParticipantQos qos = participant_qos(options);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
+  secure_ = options.security.has_value();
+  if (secure_) listener_ = std::make_unique<SecurityListener>(options.name);
   participant_ =
-      factory->create_participant(options.domain, qos, nullptr, fdds::StatusMask::none());
+      factory->create_participant(options.domain, qos, listener_.get(), fdds::StatusMask::none());
   if (!participant_)
-    throw std::runtime_error("DDS: cannot create a participant on domain " +
-                             std::to_string(options.domain));
+    throw std::runtime_error("DDS: cannot create a participant on domain " + std::to_string(options.domain) +
+                             (options.security ? " with DDS Security: a certificate, key, governance or "
+                                                 "permissions file is missing, expired or not signed by the CA"
+                                               : ""));
   fdds::PublisherQos pub_qos = fdds::PUBLISHER_QOS_DEFAULT;
   fdds::SubscriberQos sub_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
   if (!options.partition.empty()) {

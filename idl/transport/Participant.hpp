@@ -3,10 +3,14 @@
 /// endpoints on it. RAII: endpoints are deleted before the participant that made them (declare them
 /// after it).
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -19,6 +23,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/transport/TransportDescriptorInterface.h>
 
 #include "idl/transport/Topics.hpp"
 
@@ -45,6 +50,21 @@ struct DiscoveryServerAddress {
 bool parse_discovery_server(std::string_view text, DiscoveryServerAddress& out,
                             std::string* why = nullptr);
 
+/// The files of DDS Security (PKI-DH authentication, permissions, AES-GCM): one person's
+/// invitation (idl/transport/Invitation.hpp reads them from a folder). Absolute paths.
+struct SecurityFiles {
+  std::filesystem::path ca;           ///< the session's CA: identities and permissions
+  std::filesystem::path certificate;  ///< this participant's certificate, signed by `ca`
+  std::filesystem::path private_key;
+  std::filesystem::path governance;   ///< signed by `ca`
+  std::filesystem::path permissions;  ///< signed by `ca`
+  std::filesystem::path crl;          ///< revoked certificates; empty: none
+};
+
+/// Wraps the UDPv4 transport a participant would use (tests read the bytes on the wire with it).
+using TransportWrapper = std::function<std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface>(
+    std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface>)>;
+
 struct ParticipantOptions {
   std::uint32_t domain{0};  ///< DDS domain id, 0..232; sessions on one host use distinct ids
   Transport transport{Transport::SharedMemory};
@@ -61,6 +81,12 @@ struct ParticipantOptions {
   /// interface of this host (no whitelist: that is what lets sessions span hosts). Malformed: the
   /// constructor throws std::invalid_argument. docs/discovery-server.md has the commands and ports.
   std::string discovery_server;
+  /// DDS Security on: only participants with a certificate of the same CA are discovered, each
+  /// may publish only what its permissions grant, and everything is encrypted. The participant's
+  /// announced name is then "velos", whatever `name` says: announcements travel in clear.
+  std::optional<SecurityFiles> security;
+  /// Tests only: applied to the UDPv4 descriptor (udp-localhost or a Discovery Server).
+  TransportWrapper wrap_udp;
 };
 
 class Participant {
@@ -78,6 +104,10 @@ class Participant {
   }
 
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
+  /// DDS Security is on.
+  [[nodiscard]] bool secure() const { return secure_; }
+  /// Remote participants whose authentication failed so far (secure participants only).
+  [[nodiscard]] int refused_participants() const;
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
 
@@ -85,6 +115,9 @@ class Participant {
   eprosima::fastdds::dds::Topic* topic_of(const std::string& name,
                                           eprosima::fastdds::dds::TypeSupport type);
 
+  class SecurityListener;
+  bool secure_{false};
+  std::unique_ptr<SecurityListener> listener_;
   eprosima::fastdds::dds::DomainParticipant* participant_{nullptr};
   eprosima::fastdds::dds::Publisher* publisher_{nullptr};
   eprosima::fastdds::dds::Subscriber* subscriber_{nullptr};
@@ -124,6 +157,12 @@ class Writer {
     eprosima::fastdds::dds::PublicationMatchedStatus s;
     writer_->get_publication_matched_status(s);
     return s.current_count;
+  }
+  /// Readers ever matched (a new reader counts even while a gone one is not yet noticed).
+  int matched_ever() const {
+    eprosima::fastdds::dds::PublicationMatchedStatus s;
+    writer_->get_publication_matched_status(s);
+    return s.total_count;
   }
 
  private:

@@ -55,10 +55,13 @@ inline constexpr TopicQos kEventsQos{Reliability::Reliable, Durability::Transien
 /// The writer (one per client) keeps its one join; the server's reader keeps every client's.
 inline constexpr TopicQos kJoinWriterQos{Reliability::Reliable, Durability::TransientLocal, false, 1};
 inline constexpr TopicQos kJoinReaderQos{Reliability::Reliable, Durability::TransientLocal, true, 256};
-/// Leave, AvatarInput, CrewAction, SessionControl: every input, in order per client.
-/// All clients write to one reader per topic: deep enough for a burst of every participant at once
-/// (the server takes them every turn of its loop, at least every tick).
-inline constexpr TopicQos kInputQos{Reliability::Reliable, Durability::Volatile, true, 1024};
+/// Leave, AvatarInput, CrewAction, SessionControl: every input, in order per client. Keyed by
+/// participant: the server's reader keeps at most 128 unread inputs of each (the server takes them
+/// every turn of its loop, at least every tick; a client over its rate is refused long before), so
+/// a client that floods waits on its own full instance while the others' inputs still arrive.
+/// The writer (one per client, one instance) holds up to 1,024 unacknowledged inputs.
+inline constexpr TopicQos kInputReaderQos{Reliability::Reliable, Durability::Volatile, true, 128, 256};
+inline constexpr TopicQos kInputWriterQos{Reliability::Reliable, Durability::Volatile, true, 1024};
 /// Heartbeat: keyed by client; only the newest of each client matters.
 inline constexpr TopicQos kHeartbeatQos{Reliability::BestEffort, Durability::Volatile, false, 1, 1024};
 

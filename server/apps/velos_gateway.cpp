@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "common/app/CliMain.hpp"
+#include "idl/transport/Invitation.hpp"
 #include "idl/transport/Names.hpp"
 #include "idl/transport/Participant.hpp"
 #include "server/gateway/Gateway.hpp"
@@ -30,6 +31,7 @@ struct Options {
   std::string recording;
   double wait{60.0};
   bool print_links{false};
+  std::string secure;
 };
 
 bool split_listen(const std::string& text, std::string& address, std::uint16_t& port) {
@@ -54,7 +56,14 @@ int serve(const Options& o) {
   split_listen(o.listen, g.web.address, g.web.port);
   g.web.tls_cert = o.tls_cert;
   g.web.tls_key = o.tls_key;
-  g.invites = o.open ? gateway::Invites::open_to_observers() : gateway::Invites::load(o.invites);
+  if (!o.secure.empty()) {
+    if (!transport::is_session_folder(o.secure))
+      throw scene::InputError(o.secure, 0, 0, "not a session folder", "the folder of tools/velos-invite init DIR");
+    g.session.security = transport::load_invitation(o.secure, "gateway").files;
+    g.secure = o.secure;
+  }
+  const std::string invites_file = o.invites.empty() && !o.secure.empty() ? o.secure + "/web-invites.yaml" : o.invites;
+  g.invites = o.open ? gateway::Invites::open_to_observers() : gateway::Invites::load(invites_file);
   g.web_root = o.web_root;
   if (!o.scene.empty()) g.scene = o.scene;
   if (!o.recording.empty()) g.recording = o.recording;
@@ -124,10 +133,14 @@ int main(int argc, char** argv) {
                  "Serve this session recording (velos-server --record) instead of a live session: each browser replays it "
                  "with a timeline; no DDS")
       ->check(CLI::ExistingFile);
+  app.add_option("--secure", o.secure,
+                 "The session is secure (DDS Security): its folder of tools/velos-invite. Each browser joins with its "
+                 "person's invitation; the tokens are DIR/web-invites.yaml unless --invites says otherwise")
+      ->check(CLI::ExistingDirectory);
   app.add_flag("--print-links", o.print_links, "Print each invited person's link (with their token) once listening");
   app.add_option("--wait", o.wait, "Give up if no session answers within this many s (default 60)")->check(CLI::Range(0.1, 86400.0));
   return app::cli_main(app, argc, argv, [&] {
-    if (o.invites.empty() && !o.open) {
+    if (o.invites.empty() && !o.open && o.secure.empty()) {
       std::fprintf(stderr, "velos-gateway: give --invites FILE (who may join), or --open (anybody may watch)\n"
                            "Run with --help for usage.\n");
       return app::kExitBadInput;

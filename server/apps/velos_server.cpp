@@ -4,13 +4,18 @@
 #include <csignal>
 #include <cstdio>
 #include <optional>
+#include <set>
 
 #include "common/app/CliMain.hpp"
 #include "common/scene/SceneLoader.hpp"
+#include "idl/transport/Invitation.hpp"
 #include "idl/transport/Participant.hpp"
+#include "server/dds/WireConvert.hpp"
+#include "server/recorder/SessionRecording.hpp"
 #include "server/session/LiveSession.hpp"
 #include "server/session/RecordedRun.hpp"
 #include "server/session/Replay.hpp"
+#include "server/security/Roster.hpp"
 #include "server/session/SessionHost.hpp"
 
 using namespace velos;
@@ -39,6 +44,10 @@ struct Options {
   unsigned threads{1};
   std::string record;
   std::string replay;
+  std::string resume;
+  double checkpoint_every{1.0};
+  bool speed_given{false};
+  std::string secure;
 };
 
 transport::ParticipantOptions participant_options(const Options& o) {
@@ -48,7 +57,82 @@ transport::ParticipantOptions participant_options(const Options& o) {
   transport::parse_transport(o.transport, po.transport);
   po.discovery_server = o.discovery_server;
   po.partition = o.partition;
+  if (!o.secure.empty()) po.security = transport::load_invitation(o.secure, "server").files;
   return po;
+}
+
+// A session whose server was killed, from the last checkpoint of its recording: the recorded
+// inputs applied again up to it (the core is deterministic, so this is the state the server had
+// then, every recorded frame checked on the way), and the live loop from there, recording on.
+int resume(const Options& o) {
+  std::unique_ptr<server::SessionHost> host;
+  server::LiveOptions lo;
+  if (!std::filesystem::is_regular_file(o.resume))
+    throw scene::InputError(o.resume, 0, 0, "no such file", "a session recording of velos-server --record");
+  // A killed server leaves its last commits in the write-ahead log: folded back in by a writer
+  // (a read-only reader may not recover it).
+  try {
+    server::SessionWriter fold(o.resume, server::SessionWriter::Append{});
+  } catch (const std::exception& e) {
+    throw scene::InputError(o.resume, 0, 0, e.what(), "a session recording of velos-server --record");
+  }
+  {
+    const server::SessionReader rec(o.resume);
+    const auto at = rec.checkpoint();
+    if (!at)
+      throw scene::InputError(o.resume, 0, 0, "the recording has no checkpoint (made before velos-server kept them?)",
+                              "a recording of velos-server --record with meta 'checkpoint'");
+    lo.publish_every = std::stoull(rec.meta("publish_every"));
+    if (const auto it = rec.meta().find("checkpoint_every"); it != rec.meta().end()) lo.checkpoint_every = std::stod(it->second);
+    host = server::host_of_recording(rec);
+    const auto inputs = rec.inputs();
+    const auto ticks = rec.frame_ticks();
+    const std::set<std::pair<std::uint32_t, std::uint64_t>> recorded(ticks.begin(), ticks.end());
+    std::vector<AgentFrame> chunks;
+    std::string differs;
+    server::RecordedRunHooks hooks;
+    hooks.until = std::pair{at->run, at->tick};
+    hooks.at_tick = [&](const server::SessionHost& h) {
+      const std::pair key{h.resets(), h.sim().tick()};
+      if (!recorded.count(key)) return true;
+      server::to_wire(h.sim(), 0, chunks);
+      std::vector<AgentState> got;
+      for (const auto& c : chunks) got.insert(got.end(), c.agents().begin(), c.agents().end());
+      if (got != rec.frame(key.first, key.second))
+        differs = "run " + std::to_string(key.first) + " tick " + std::to_string(key.second);
+      return differs.empty();
+    };
+    hooks.after_inputs = [](server::SessionHost& h) { h.take_events(); };
+    std::fprintf(stderr, "velos-server: resuming %s from its checkpoint at run %u tick %llu (%zu inputs to apply again)\n",
+                 o.resume.c_str(), at->run, static_cast<unsigned long long>(at->tick), inputs.size());
+    const std::string problem = server::run_recorded_inputs(*host, inputs, hooks);
+    if (!differs.empty())
+      throw std::runtime_error(o.resume + ": the session computed again differs from its recording at " + differs +
+                               " (another build of VELOS, or a changed scene?): it cannot be resumed");
+    if (!problem.empty() || std::pair{host->resets(), host->sim().tick()} != std::pair{at->run, at->tick})
+      throw scene::InputError(o.resume, 0, 0, "the recording does not lead to its checkpoint" + (problem.empty() ? "" : ": " + problem),
+                              "an intact recording of velos-server --record");
+    if (host->finished()) throw scene::InputError(o.resume, 0, 0, "the session had finished: nothing to resume", "a session that was stopped or killed");
+    host->take_events();
+    host->continue_events_after(rec.last_event());
+    lo.joined_from = rec.joined_from();
+    lo.meta = rec.meta();
+  }
+  lo.record = o.resume;
+  lo.resume = true;
+  lo.wait_subscribers = o.wait_subscribers;
+  lo.wait_timeout = o.wait_timeout;
+  lo.intake.client_timeout = o.client_timeout;
+  std::optional<server::Roster> roster;
+  if (!o.secure.empty()) {
+    roster.emplace(o.secure);
+    lo.intake.admit_join = [&](Join& j, const eprosima::fastrtps::rtps::GuidPrefix_t& writer) { return roster->admit(j, writer); };
+  }
+  if (o.fast || o.speed_given) host->set_speed(o.fast ? 0.0 : o.speed);
+  transport::Participant participant(participant_options(o));
+  std::fprintf(stderr, "velos-server: resumed %s at t = %.2f s, %zu participants, domain %u (%s)\n", host->scene().name.c_str(),
+               host->sim().time(), host->participants().size(), o.domain, o.transport.c_str());
+  return server::run_live_session(*host, participant, lo, g_stop);
 }
 
 int serve(const Options& o) {
@@ -62,6 +146,7 @@ int serve(const Options& o) {
     ro.wait_timeout = o.wait_timeout;
     return server::replay_session(o.replay, &participant, ro);
   }
+  if (!o.resume.empty()) return resume(o);
   scene::Scene sc = scene::load_scene(o.scene, o.case_name);
   server::HostOptions ho;
   ho.seed = o.seed_given ? o.seed : sc.seed;
@@ -73,15 +158,22 @@ int serve(const Options& o) {
   lo.wait_subscribers = o.wait_subscribers;
   lo.wait_timeout = o.wait_timeout;
   lo.intake.client_timeout = o.client_timeout;
+  lo.checkpoint_every = o.checkpoint_every;
+  std::optional<server::Roster> roster;
+  if (!o.secure.empty()) {
+    roster.emplace(o.secure);
+    lo.intake.admit_join = [&](Join& j, const eprosima::fastrtps::rtps::GuidPrefix_t& writer) { return roster->admit(j, writer); };
+  }
   if (!o.record.empty()) {
     lo.record = o.record;
     lo.meta = server::recording_meta(sc, ho);
   }
   server::SessionHost host(std::move(sc), ho);
   transport::Participant participant(participant_options(o));
-  std::fprintf(stderr, "velos-server: %s%s%s, seed %llu, %zu agents, domain %u (%s)%s\n", host.scene().name.c_str(),
+  std::fprintf(stderr, "velos-server: %s%s%s, seed %llu, %zu agents, domain %u (%s%s)%s\n", host.scene().name.c_str(),
                host.scene().case_name.empty() ? "" : " case ", host.scene().case_name.c_str(),
                static_cast<unsigned long long>(ho.seed), host.sim().crowd().size(), o.domain, o.transport.c_str(),
+               roster ? (", secure: " + std::to_string(roster->people().size()) + " invitations").c_str() : "",
                o.wait_start ? ", waiting for a designer to start" : "");
   return server::run_live_session(host, participant, lo, g_stop);
 }
@@ -117,11 +209,23 @@ int main(int argc, char** argv) {
   realtime->excludes(fast);
   app.add_option("--speed", o.speed, "Simulated seconds per wall-clock second (default 1)")
       ->check(CLI::Range(0.01, 1000.0))
-      ->excludes(fast);
+      ->excludes(fast)
+      ->each([&](const std::string&) { o.speed_given = true; });
   app.add_option("--record", o.record, "Record the whole session (inputs, frames, events) into this SQLite file");
+  app.add_option("--resume", o.resume,
+                 "Go on with a session whose server was killed: from the last checkpoint of its recording (every "
+                 "--checkpoint-every s), recording on into it; its clients carry on as they were")
+      ->check(CLI::ExistingFile);
+  app.add_option("--checkpoint-every", o.checkpoint_every,
+                 "s between checkpoints of the recording (default 1): a killed server loses at most this much")
+      ->check(CLI::Range(0.05, 3600.0));
   app.add_option("--replay", o.replay, "Replay a recorded session: re-simulate it from its inputs, check every frame "
                                        "against the recording and publish it (exit 1 on a difference)")
       ->check(CLI::ExistingFile);
+  app.add_option("--secure", o.secure,
+                 "Run a secure session (DDS Security: authenticated, access-controlled, encrypted) from this session "
+                 "folder of tools/velos-invite init; joins must match their certificate's role (docs/security.md)")
+      ->check(CLI::ExistingDirectory);
   app.add_flag("--wait-start", o.wait_start, "Wait for a designer's start (velos-client ... do: resume) before stepping");
   app.add_option("--wait-subscribers", o.wait_subscribers, "Start only when this many frame readers (clients, recorders, captures) have matched, with their session and ship readers")
       ->check(CLI::Range(0, 1000));
@@ -133,8 +237,12 @@ int main(int argc, char** argv) {
   app.add_option("--threads", o.threads, "Threads for the crowd's step (results do not depend on it)")
       ->check(CLI::Range(1u, 256u));
   return app::cli_main(app, argc, argv, [&] {
-    if (o.replay.empty() == o.scene.empty()) {
-      std::fprintf(stderr, "velos-server: give a SCENE, or --replay FILE (not both)\nRun with --help for usage.\n");
+    if ((o.scene.empty() ? 0 : 1) + (o.replay.empty() ? 0 : 1) + (o.resume.empty() ? 0 : 1) != 1) {
+      std::fprintf(stderr, "velos-server: give one of a SCENE, --replay FILE or --resume FILE\nRun with --help for usage.\n");
+      return app::kExitBadInput;
+    }
+    if (!o.record.empty() && !o.resume.empty()) {
+      std::fprintf(stderr, "velos-server: --resume goes on recording into its own file: no --record\n");
       return app::kExitBadInput;
     }
     if (!o.record.empty() && !o.replay.empty()) {

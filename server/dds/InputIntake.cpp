@@ -1,6 +1,7 @@
 #include "server/dds/InputIntake.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <thread>
 
 #include "idl/transport/Topics.hpp"
@@ -22,14 +23,24 @@ std::uint64_t seq_of(const Input& in) {
 InputIntake::InputIntake(transport::Participant& p, IntakeOptions options)
     : options_(options),
       join_(p, transport::kJoinTopic, transport::kJoinReaderQos),
-      leave_(p, transport::kLeaveTopic, transport::kInputQos),
+      leave_(p, transport::kLeaveTopic, transport::kInputReaderQos),
       heartbeat_(p, transport::kHeartbeatTopic, transport::kHeartbeatQos),
-      avatar_(p, transport::kAvatarTopic, transport::kInputQos),
-      crew_(p, transport::kCrewTopic, transport::kInputQos),
-      control_(p, transport::kControlTopic, transport::kInputQos) {}
+      avatar_(p, transport::kAvatarTopic, transport::kInputReaderQos),
+      crew_(p, transport::kCrewTopic, transport::kInputReaderQos),
+      control_(p, transport::kControlTopic, transport::kInputReaderQos) {}
 
 bool InputIntake::admit(std::uint32_t participant, Clock::time_point now) {
   return buckets_.try_emplace(participant, options_.max_rate, options_.burst, now).first->second.take(now);
+}
+
+std::string InputIntake::over_sea_rate(const SessionControl& c, Clock::time_point now) {
+  if (c.kind() != ControlKind::CONTROL_SEA_STATE && c.kind() != ControlKind::CONTROL_HEADING) return {};
+  if (!sea_bucket_) sea_bucket_.emplace(options_.sea_rate, options_.sea_burst, now);
+  if (sea_bucket_->take(now)) return {};
+  char why[160];
+  std::snprintf(why, sizeof why, "sea-state and heading changes: at most %g per s in the session (each rebuilds the ship's motion)",
+                options_.sea_rate);
+  return why;
 }
 
 std::string InputIntake::impostor(std::uint32_t participant, const eprosima::fastrtps::rtps::GuidPrefix_t& writer,
@@ -54,9 +65,16 @@ void InputIntake::poll(Clock::time_point now, const std::vector<ParticipantInfo>
 
   Join j;
   while (join_.take(j, info)) {
+    const auto& writer = info.sample_identity.writer_guid().guidPrefix;
+    if (options_.admit_join) {
+      if (std::string why = options_.admit_join(j, writer); !why.empty()) {
+        rejected.push_back({0, j.client().substr(0, 128), transport::kJoinTopic, std::move(why)});
+        continue;
+      }
+    }
     // Every writer of one client shares its DDS participant's GUID prefix: what its inputs are
     // checked against. The first join of a key counts (a second is rejected by the host anyway).
-    if (joined_from_.size() < 4096) joined_from_.try_emplace(j.client(), info.sample_identity.writer_guid().guidPrefix);
+    if (joined_from_.size() < 4096) joined_from_.try_emplace(j.client(), writer);
     inputs.emplace_back(j);
   }
   const std::size_t joins = inputs.size();
@@ -69,6 +87,12 @@ void InputIntake::poll(Clock::time_point now, const std::vector<ParticipantInfo>
       }
       heard(who, now);
       if (admit(who, now)) {
+        if constexpr (std::is_same_v<decltype(sample), SessionControl>) {
+          if (std::string why = over_sea_rate(sample, now); !why.empty()) {
+            rejected.push_back({who, "", transport::kControlTopic, std::move(why)});
+            continue;
+          }
+        }
         inputs.emplace_back(sample);
       } else {
         rejected.push_back({who, "", topic_of(Input(sample)),
@@ -106,6 +130,20 @@ std::vector<std::uint32_t> InputIntake::timed_out(const std::vector<ParticipantI
     }
   }
   return out;
+}
+
+std::map<std::string, std::array<std::uint8_t, 12>> InputIntake::joined_from() const {
+  std::map<std::string, std::array<std::uint8_t, 12>> out;
+  for (const auto& [client, prefix] : joined_from_) std::copy_n(prefix.value, 12, out[client].begin());
+  return out;
+}
+
+void InputIntake::restore_joined_from(const std::map<std::string, std::array<std::uint8_t, 12>>& joined) {
+  for (const auto& [client, bytes] : joined) {
+    eprosima::fastrtps::rtps::GuidPrefix_t prefix;
+    std::copy_n(bytes.begin(), 12, prefix.value);
+    joined_from_[client] = prefix;
+  }
 }
 
 void InputIntake::wait(std::chrono::milliseconds timeout) {

@@ -9,6 +9,7 @@
 #include <boost/asio/post.hpp>
 
 #include "common/scene/SceneError.hpp"
+#include "idl/transport/Invitation.hpp"
 #include "idl/transport/Names.hpp"
 #include "server/gateway/BrowserCommand.hpp"
 #include "server/gateway/BrowserMessages.hpp"
@@ -282,10 +283,11 @@ void Gateway::opened(const std::shared_ptr<BrowserLink>& link, const Invite& who
   if (!last_session_.empty()) link->offer(BrowserLink::Slot::Session, share(last_session_));
   link->send_history({history_.begin(), history_.end()});
   browsers_.emplace(link->id(), std::move(b));
-  off_loop_.run([this, id = link->id(), who, session = options_.session] {
+  off_loop_.run([this, id = link->id(), who, session = options_.session, secure = options_.secure]() mutable {
     std::shared_ptr<BrowserSeat> seat;
     std::string why;
     try {
+      if (secure) session.security = transport::load_invitation(*secure / "people" / who.name).files;
       seat = std::make_shared<BrowserSeat>(session, who);
     } catch (const std::exception& e) {
       why = e.what();

@@ -36,6 +36,9 @@ struct GatewayOptions {
   /// timeline, and nothing goes to DDS.
   std::optional<std::filesystem::path> recording;
   std::chrono::milliseconds wait_session{std::chrono::seconds(60)};
+  /// A secure session's folder (tools/velos-invite): each browser's participant authenticates with
+  /// the invitation of its person, people/NAME (the gateway holds the keys of the web invitations).
+  std::optional<std::filesystem::path> secure;
 };
 
 class Gateway final : public Hub {

@@ -4,6 +4,7 @@
 
 #include <fastrtps/rtps/common/SerializedPayload.h>
 
+#include <cstdio>
 #include <stdexcept>
 
 #include "common/scene/SceneError.hpp"
@@ -92,12 +93,9 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const std::map<s
          "CREATE TABLE events(seq INTEGER, tick INTEGER, t REAL, kind TEXT, agent INTEGER, participant INTEGER,"
          " client TEXT, subject TEXT, detail TEXT);"
          "CREATE TABLE ship(run INTEGER, tick INTEGER, t REAL, surge REAL, sway REAL, heave REAL, roll REAL, pitch REAL, yaw REAL,"
-         " hs REAL, tp REAL, heading REAL, PRIMARY KEY(run, tick)) WITHOUT ROWID;");
-    check(sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO ship VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?);", -1, &ship_, nullptr), "prepare");
-    check(sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO meta VALUES(?, ?);", -1, &meta_, nullptr), "prepare");
-    check(sqlite3_prepare_v2(db_, "INSERT INTO inputs VALUES(?, ?, ?, ?, ?, ?, ?);", -1, &input_, nullptr), "prepare");
-    check(sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO frames VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?);", -1, &frame_, nullptr), "prepare");
-    check(sqlite3_prepare_v2(db_, "INSERT INTO events VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?);", -1, &event_, nullptr), "prepare");
+         " hs REAL, tp REAL, heading REAL, PRIMARY KEY(run, tick)) WITHOUT ROWID;"
+         "CREATE TABLE joined_from(client TEXT PRIMARY KEY, guid BLOB);");
+    prepare_statements();
     exec("BEGIN;");
     set_meta("format", kRecordingFormat);
     for (const auto& [k, v] : meta) set_meta(k, v);
@@ -107,6 +105,58 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const std::map<s
     db_ = nullptr;
     throw;
   }
+}
+
+void SessionWriter::prepare_statements() {
+  check(sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO ship VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?);", -1, &ship_, nullptr), "prepare");
+  check(sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO meta VALUES(?, ?);", -1, &meta_, nullptr), "prepare");
+  check(sqlite3_prepare_v2(db_, "INSERT INTO inputs VALUES(?, ?, ?, ?, ?, ?, ?);", -1, &input_, nullptr), "prepare");
+  check(sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO frames VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?);", -1, &frame_, nullptr), "prepare");
+  check(sqlite3_prepare_v2(db_, "INSERT INTO events VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?);", -1, &event_, nullptr), "prepare");
+}
+
+SessionWriter::SessionWriter(const std::filesystem::path& file, Append) : file_(file.string()) {
+  if (sqlite3_open_v2(file_.c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
+    const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw std::runtime_error("cannot open the recording " + file_ + " to go on: " + msg);
+  }
+  try {
+    exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
+    exec("CREATE TABLE IF NOT EXISTS joined_from(client TEXT PRIMARY KEY, guid BLOB);");
+    prepare_statements();
+    sqlite3_stmt* last = nullptr;
+    check(sqlite3_prepare_v2(db_, "SELECT coalesce(max(seq), 0) FROM inputs;", -1, &last, nullptr), "prepare");
+    if (sqlite3_step(last) == SQLITE_ROW) next_input_ = static_cast<std::uint64_t>(sqlite3_column_int64(last, 0)) + 1;
+    sqlite3_finalize(last);
+    exec("BEGIN;");
+  } catch (...) {
+    for (sqlite3_stmt* st : {input_, frame_, event_, meta_, ship_}) sqlite3_finalize(st);
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+void SessionWriter::checkpoint(const Checkpoint& at, const JoinedFrom& joined) {
+  if (!db_) return;
+  set_meta("checkpoint", std::to_string(at.run) + " " + std::to_string(at.tick));
+  exec("DELETE FROM joined_from;");
+  sqlite3_stmt* s = nullptr;
+  check(sqlite3_prepare_v2(db_, "INSERT INTO joined_from VALUES(?, ?);", -1, &s, nullptr), "prepare");
+  for (const auto& [client, guid] : joined) {
+    sqlite3_bind_text(s, 1, client.c_str(), -1, SQLITE_TRANSIENT);
+    sqlite3_bind_blob(s, 2, guid.data(), static_cast<int>(guid.size()), SQLITE_TRANSIENT);
+    const int rc = sqlite3_step(s);
+    sqlite3_reset(s);
+    if (rc != SQLITE_DONE) {
+      sqlite3_finalize(s);
+      check(rc, "joined_from");
+    }
+  }
+  sqlite3_finalize(s);
+  commit();
 }
 
 SessionWriter::~SessionWriter() {
@@ -332,6 +382,43 @@ std::vector<RecordedShip> SessionReader::ships() const {
     r.heading = sqlite3_column_double(s, 11);
     out.push_back(r);
   }
+  sqlite3_finalize(s);
+  return out;
+}
+
+std::optional<Checkpoint> SessionReader::checkpoint() const {
+  const auto it = meta_.find("checkpoint");
+  if (it == meta_.end()) return std::nullopt;
+  Checkpoint c;
+  unsigned long long run = 0, tick = 0;
+  if (std::sscanf(it->second.c_str(), "%llu %llu", &run, &tick) != 2)
+    throw scene::InputError(file_, 0, 0, "a damaged checkpoint '" + it->second + "'", "meta checkpoint \"RUN TICK\"");
+  c.run = static_cast<std::uint32_t>(run);
+  c.tick = tick;
+  return c;
+}
+
+JoinedFrom SessionReader::joined_from() const {
+  JoinedFrom out;
+  sqlite3_stmt* probe = prepare("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'joined_from';");
+  const bool present = sqlite3_step(probe) == SQLITE_ROW && sqlite3_column_int(probe, 0) > 0;
+  sqlite3_finalize(probe);
+  if (!present) return out;
+  sqlite3_stmt* s = prepare("SELECT client, guid FROM joined_from;");
+  while (sqlite3_step(s) == SQLITE_ROW) {
+    std::array<std::uint8_t, 12> g{};
+    if (sqlite3_column_bytes(s, 1) != static_cast<int>(g.size())) continue;
+    std::copy_n(static_cast<const std::uint8_t*>(sqlite3_column_blob(s, 1)), g.size(), g.begin());
+    out[column_text(s, 0)] = g;
+  }
+  sqlite3_finalize(s);
+  return out;
+}
+
+std::uint64_t SessionReader::last_event() const {
+  sqlite3_stmt* s = prepare("SELECT coalesce(max(seq), 0) FROM events;");
+  std::uint64_t out = 0;
+  if (sqlite3_step(s) == SQLITE_ROW) out = static_cast<std::uint64_t>(sqlite3_column_int64(s, 0));
   sqlite3_finalize(s);
   return out;
 }

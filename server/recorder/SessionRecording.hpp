@@ -9,6 +9,10 @@
 /// the state at that tick before the inputs applied at that tick.
 ///   events(seq, tick, t, kind, agent, participant, client, subject, detail)
 ///   ship(run, tick, t, surge, sway, heave, roll, pitch, yaw, hs, tp, heading)   with every frame
+///   joined_from(client, guid)   the DDS participant each present client joined from (for a resume)
+/// meta 'checkpoint' is "RUN TICK": the session's state when the last commit was made, which a
+/// resume (velos-server --resume) continues from.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -47,10 +51,22 @@ struct RecordedShip {
   double hs{0.0}, tp{0.0}, heading{0.0};   ///< m, s, rad
 };
 
+/// Where a recorded session was when its last commit was made.
+struct Checkpoint {
+  std::uint32_t run{0};
+  std::uint64_t tick{0};
+};
+
+/// A client key and the GUID prefix (12 bytes) of the DDS participant it joined from.
+using JoinedFrom = std::map<std::string, std::array<std::uint8_t, 12>>;
+
 class SessionWriter {
  public:
   /// Creates (replacing) `file` with `meta` rows. Throws std::runtime_error naming the file.
   SessionWriter(const std::filesystem::path& file, const std::map<std::string, std::string>& meta);
+  /// Opens the recording `file` to go on writing it (a resumed session). Throws std::runtime_error.
+  struct Append {};
+  SessionWriter(const std::filesystem::path& file, Append);
   ~SessionWriter();
   SessionWriter(const SessionWriter&) = delete;
   SessionWriter& operator=(const SessionWriter&) = delete;
@@ -64,6 +80,8 @@ class SessionWriter {
   void set_meta(const std::string& key, const std::string& value);
   /// Commits what is written so far: a server killed after this loses nothing before it.
   void commit();
+  /// Commits, with the session's place and who joined from where: what a resume starts from.
+  void checkpoint(const Checkpoint& at, const JoinedFrom& joined);
   void close();
 
  private:
@@ -75,6 +93,7 @@ class SessionWriter {
   sqlite3_stmt* event_{nullptr};
   sqlite3_stmt* meta_{nullptr};
   sqlite3_stmt* ship_{nullptr};
+  void prepare_statements();
   std::uint64_t next_input_{1};
   std::string file_;
 };
@@ -99,6 +118,11 @@ class SessionReader {
   [[nodiscard]] std::vector<Event> events() const;
   /// The ship at every recorded frame, in order (empty for a recording made without it).
   [[nodiscard]] std::vector<RecordedShip> ships() const;
+  /// The last checkpoint; none for a recording made before checkpoints were kept.
+  [[nodiscard]] std::optional<Checkpoint> checkpoint() const;
+  [[nodiscard]] JoinedFrom joined_from() const;
+  /// The highest event sequence number recorded (0 if none).
+  [[nodiscard]] std::uint64_t last_event() const;
 
  private:
   sqlite3_stmt* prepare(const char* sql) const;

@@ -23,10 +23,14 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
                      const std::atomic<bool>& stop) {
   SessionPublisher pub(participant);
   InputIntake intake(participant, o.intake);
+  intake.restore_joined_from(o.joined_from);
   std::optional<SessionWriter> rec;
-  if (o.record) {
+  if (o.record && o.resume) {
+    rec.emplace(*o.record, SessionWriter::Append{});
+  } else if (o.record) {
     rec.emplace(*o.record, o.meta);
     rec->set_meta("publish_every", std::to_string(o.publish_every));
+    rec->set_meta("checkpoint_every", std::to_string(o.checkpoint_every));
   }
   // A recording that fails (a full disk) stops; the session goes on for everyone.
   auto recording = [&](const auto& write) {
@@ -68,7 +72,8 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
       return app::kExitFailure;
     }
   }
-  publish_frame(true);
+  // A resumed session's frame at its checkpoint is recorded already (or its tick is not one to record).
+  publish_frame(!o.resume);
   host.take_frame_request();
 
   std::vector<Input> inputs;
@@ -109,8 +114,8 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
       publish_info();
       last_info = now;
     }
-    if (rec && now - last_commit > std::chrono::seconds(1)) {
-      recording([&] { rec->commit(); });
+    if (rec && now - last_commit > std::chrono::duration<double>(o.checkpoint_every)) {
+      recording([&] { rec->checkpoint({host.resets(), host.sim().tick()}, intake.joined_from()); });
       last_commit = now;
     }
     if (!stepped) {  // paused or waiting: idle on the inputs
@@ -141,7 +146,10 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
   SessionInfo last = host.session_info();
   last.status(SessionStatus::SESSION_FINISHED);
   pub.publish_session(last);
-  recording([&] { rec->close(); });
+  recording([&] {
+    rec->checkpoint({host.resets(), host.sim().tick()}, intake.joined_from());
+    rec->close();
+  });
   if (!pub.flush(std::chrono::seconds(2)))
     std::fprintf(stderr, "velos-server: not every subscriber acknowledged the end of the session\n");
   const auto& st = pub.stats();

@@ -1,6 +1,7 @@
 #pragma once
 /// The server's loop: between ticks it applies what clients sent, then steps, publishes and
 /// records. Paced to the wall clock at the session's speed, or as fast as it goes.
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
@@ -21,6 +22,13 @@ struct LiveOptions {
   IntakeOptions intake;
   int wait_subscribers{0};   ///< start stepping only when this many subscribers matched ...
   double wait_timeout{10.0}; ///< ... within this many s (else exit status 1)
+  /// s of wall-clock time between checkpoints: commits of the recording with the session's place.
+  /// A server killed loses what came after the last (velos-server --resume goes on from it).
+  double checkpoint_every{1.0};
+  /// Go on writing `record` (a resumed session: the host is already at the checkpoint), and the
+  /// clients the session had, by the DDS participant they joined from.
+  bool resume{false};
+  std::map<std::string, std::array<std::uint8_t, 12>> joined_from;
 };
 
 /// The ticks between frames for `rate` frames per simulated second at `dt`.

@@ -34,6 +34,7 @@ std::map<std::string, std::string> recording_meta(const scene::Scene& sc, const 
           {"dt", std::to_string(sc.dt)},
           {"wait_start", o.wait_start ? "1" : "0"},
           {"avatar_speed", std::to_string(o.avatar_speed)},
+          {"speed", std::to_string(o.speed)},
           {"recorded_at", utc_now()}};
 }
 
@@ -46,6 +47,7 @@ std::unique_ptr<SessionHost> host_of_recording(const SessionReader& rec) {
   ho.seed = std::stoull(rec.meta("seed"));
   ho.wait_start = rec.meta("wait_start") == "1";
   ho.avatar_speed = std::stod(rec.meta("avatar_speed"));
+  if (const auto it = rec.meta().find("speed"); it != rec.meta().end()) ho.speed = std::stod(it->second);
   return std::make_unique<SessionHost>(scene::load_scene(scene_file, rec.meta("case")), ho);
 }
 
@@ -64,6 +66,9 @@ std::string run_recorded_inputs(SessionHost& host, const std::vector<RecordedInp
       else host.time_out(in.participant);
     }
     if (hooks.after_inputs) hooks.after_inputs(host);
+    if (hooks.until && key == *hooks.until && (next == inputs.size() || inputs[next].run != key.first ||
+                                               inputs[next].tick != key.second))
+      return next == inputs.size() ? std::string() : "inputs were recorded after the checkpoint";
     if (host.finished()) break;
     if (!host.wants_step()) {
       if (next < inputs.size())

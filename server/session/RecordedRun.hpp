@@ -4,6 +4,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "server/recorder/SessionRecording.hpp"
@@ -25,6 +26,8 @@ struct RecordedRunHooks {
   std::function<void(SessionHost&)> after_inputs;
   /// After each step.
   std::function<void(const SessionHost&)> after_step;
+  /// Stop once the inputs of this (run, tick) are applied (a resume's checkpoint), not stepping on.
+  std::optional<std::pair<std::uint32_t, std::uint64_t>> until;
 };
 
 /// Steps `host` through the recorded inputs until the session ends as it ended live. Returns an

@@ -2,6 +2,7 @@
 /// The authoritative session, without the transport: the scene's run, its participants and their
 /// avatars, and every input applied at a tick boundary. What the server runs live and what a
 /// replay runs again from a recording: the same inputs at the same ticks give the same state.
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -80,6 +81,14 @@ class SessionHost {
   bool take_info_changed();
   /// Set by a bump of the session (reset, stop): the loop re-anchors its clock.
   [[nodiscard]] std::uint64_t generation() const { return generation_; }
+  /// The pace the server's command line asks for (a resumed session); inputs change it as ever.
+  void set_speed(double speed) {
+    speed_ = speed;
+    ++generation_;
+  }
+  /// A resumed session numbers its events on from the recording's last (the rejections of the
+  /// transport are not inputs, so a re-run of the inputs alone does not count them).
+  void continue_events_after(std::uint64_t seq) { next_event_ = std::max(next_event_, seq + 1); }
   /// How many times the session was reset: its ticks start again from 0 at each reset.
   [[nodiscard]] std::uint32_t resets() const { return resets_; }
 

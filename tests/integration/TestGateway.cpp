@@ -439,3 +439,28 @@ TEST(Gateway, JoinsTheSessionOfItsPartitionOnly) {
   crew.send_text(R"({"type":"crew","action":"open_door","name":"D3"})");
   EXPECT_TRUE(read_until(crew, [&](const auto& m) { return is_type(m, "event") && text_of(m)["kind"] == "door_opened"; }, 5s));
 }
+
+// A secure session behind the gateway: each browser's participant authenticates with its person's
+// invitation, so the server sees that person, with the certificate's role and name; what the
+// roles may do is as in an open session.
+TEST(Gateway, SeatsBrowsersAsTheirInvitedPeopleInASecureSession) {
+  LiveGatewayOptions o = session_on(velos::test::domain::kSecureGateway);
+  o.secure = true;
+  LiveGateway g("gateway-secure", o);
+  WebSocketClient observer(g.port(), g.ws_target("observer")), passenger(g.port(), g.ws_target("passenger")),
+      designer(g.port(), g.ws_target("designer"));
+  const json p = joined(passenger), d = joined(designer), ob = joined(observer);
+  ASSERT_EQ(p["type"], "joined") << p.dump();
+  ASSERT_EQ(d["type"], "joined") << d.dump();
+  ASSERT_EQ(ob["type"], "joined") << ob.dump();
+  observer.send_text(R"({"type":"control","kind":"pause"})");
+  ASSERT_TRUE(read_until(observer, [&](const auto& m) { return is_type(m, "refused"); }, 5s));
+  designer.send_text(R"({"type":"control","kind":"pause"})");
+  ASSERT_TRUE(read_until(designer, [&](const auto& m) { return is_type(m, "session") && text_of(m)["status"] == "paused"; }, 10s));
+  g.stop_server();
+  // The names are the invitations' (the certificate's), the roles as invited.
+  EXPECT_EQ(column(g.recording(), "SELECT detail FROM events WHERE kind = 'joined' ORDER BY seq").size(), 3u);
+  const auto names = column(g.recording(), "SELECT detail FROM events WHERE kind = 'joined' AND subject = 'designer'");
+  EXPECT_EQ(names, std::vector<std::string>{"designer-person"});
+  EXPECT_EQ(column(g.recording(), "SELECT kind FROM events WHERE kind = 'paused'").size(), 1u);
+}

@@ -28,6 +28,16 @@ inline constexpr std::uint32_t kGatewayTls = 121;
 inline constexpr std::uint32_t kGatewayReplay = 122;
 inline constexpr std::uint32_t kGatewaySlowReader = 123;
 inline constexpr std::uint32_t kGatewayPartition = 124;
+inline constexpr std::uint32_t kSecureForeignCa = 125;
+inline constexpr std::uint32_t kSecureUnauthenticated = 126;
+inline constexpr std::uint32_t kSecureRoles = 127;
+inline constexpr std::uint32_t kSecureRevoked = 128;
+inline constexpr std::uint32_t kSecureOnTheWire = 129;
+inline constexpr std::uint32_t kPlainOnTheWire = 130;
+inline constexpr std::uint32_t kSecureGateway = 131;
+inline constexpr std::uint32_t kFloodOthers = 132;
+inline constexpr std::uint32_t kResume = 133;
+inline constexpr std::uint32_t kResumeRefused = 134;
 inline constexpr std::uint32_t kGatewayBench = 191;
 // The browser tests (tests/web/) take theirs from 150..189.
 inline constexpr std::uint32_t kSessionBench = 190;

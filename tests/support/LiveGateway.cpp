@@ -55,12 +55,25 @@ LiveGateway::LiveGateway(const std::string& name, const LiveGatewayOptions& o) :
     invites << "invites:\n";
     for (const char* role : kRoles) invites << "  - {token: " << token(role) << ", name: " << role << "-person, role: " << role << "}\n";
   }
+  std::vector<std::string> secure;
+  if (o.secure) {
+    const std::string session = (dir_ / "session").string(), invite = VELOS_SOURCE_DIR "/tools/velos-invite";
+    auto run = [&](std::vector<std::string> argv) {
+      const auto r = run_process(argv, dir_, std::chrono::seconds(60));
+      if (r.exit_code != 0) throw std::runtime_error("velos-invite failed: " + r.err);
+    };
+    run({invite, "init", session});
+    for (const char* role : kRoles) run({invite, "add", session, std::string(role) + "-person", role});
+    secure = {"--secure", session};
+  }
   std::vector<std::string> server{VELOS_SERVER, o.scene, "--domain", std::to_string(o.domain)};
+  server.insert(server.end(), secure.begin(), secure.end());
   if (o.record) server.insert(server.end(), {"--record", recording_.string()});
   server.insert(server.end(), o.server_args.begin(), o.server_args.end());
   server_ = std::make_unique<Process>(server, dir_);
   std::vector<std::string> gateway{VELOS_GATEWAY, "--domain", std::to_string(o.domain), "--listen", "127.0.0.1:0",
                                    "--invites", (dir_ / "invites.yaml").string(), "--wait", "30"};
+  gateway.insert(gateway.end(), secure.begin(), secure.end());
   gateway.insert(gateway.end(), o.gateway_args.begin(), o.gateway_args.end());
   gateway_ = std::make_unique<Process>(gateway, dir_);
   port_ = wait_until_listening(*gateway_);

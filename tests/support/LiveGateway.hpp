@@ -19,6 +19,9 @@ struct LiveGatewayOptions {
   std::vector<std::string> server_args;  ///< more arguments of velos-server (e.g. --rate 30)
   std::vector<std::string> gateway_args;
   bool record{true};                     ///< the server records into recording()
+  /// A secure session: tools/velos-invite makes a session folder with one invitation per role
+  /// ("<role>-person"), and server and gateway run with --secure.
+  bool secure{false};
 };
 
 /// One decoded binary frame (docs/web-protocol.md).
