@@ -124,7 +124,9 @@ RaoTable read_rao_csv(const std::filesystem::path& file) {
   const auto& p = c.column("phase_deg");
   std::vector<RaoTable::Entry> entries;
   for (std::size_t i = 0; i < c.rows(); ++i) {
-    if (d[i] != std::floor(d[i])) throw InputError(c.file, c.lines[i], 1, "dof " + num(d[i]), "an integer DOF in 1..6");
+    // Checked before the conversion to int: a value outside int's range is undefined behaviour.
+    if (d[i] != std::floor(d[i]) || d[i] < 1.0 || d[i] > 6.0)
+      throw InputError(c.file, c.lines[i], 1, "dof " + num(d[i]), "an integer DOF in 1..6");
     if (a[i] < 0.0) throw InputError(c.file, c.lines[i], 1, "negative amplitude " + num(a[i]), "an amplitude >= 0 (the sign goes in phase_deg)");
     entries.push_back({w[i], h[i], static_cast<int>(d[i]), std::polar(a[i], p[i] * std::numbers::pi / 180.0), c.lines[i]});
   }
@@ -152,9 +154,12 @@ RaoTable read_wamit4(const std::filesystem::path& file, double ulen) {
     for (double x : v)
       if (!std::isfinite(x)) throw InputError(name, n, 1, "a non-finite number", "finite numbers");
     const double per = v[0], head = v[1], mod = v[3], re = v[5], im = v[6];
+    if (v[2] != std::floor(v[2]) || v[2] < 1.0 || v[2] > 6.0)  // before the cast: no int holds 1e20
+      throw InputError(name, n, 1, "mode " + num(v[2]), "a motion mode I in 1..6");
     const int dof = static_cast<int>(v[2]);
-    if (v[2] != dof || dof < 1 || dof > 6) throw InputError(name, n, 1, "mode " + num(v[2]), "a motion mode I in 1..6");
     if (per <= 0.0) continue;  // WAMIT's zero and infinite periods
+    if (!std::isfinite(2.0 * std::numbers::pi / per))
+      throw InputError(name, n, 1, "period " + num(per) + " s", "a period whose frequency 2 pi / PER is finite");
     if (std::abs(std::hypot(re, im) - mod) > 1e-3 * std::max(1.0, mod))
       throw InputError(name, n, 1, "MOD " + num(mod) + " differs from |RE + i IM| = " + num(std::hypot(re, im)), "a consistent row");
     const double scale = dof >= 4 ? 1.0 / ulen : 1.0;
