@@ -70,16 +70,8 @@ void SessionClient::refresh_identity() {
     }
 }
 
-void SessionClient::after_poll() {
-  if (view_.infos_received() != infos_seen_) {
-    infos_seen_ = view_.infos_received();
-    inputs_.session_info_seen(view_.server_changes());
-  }
-}
-
 bool SessionClient::poll() {
   const bool any = view_.poll();
-  after_poll();
   refresh_identity();
   inputs_.heartbeat(last_tick());
   return any;
@@ -87,7 +79,6 @@ bool SessionClient::poll() {
 
 bool SessionClient::wait_and_poll(std::chrono::milliseconds timeout) {
   const bool any = view_.wait_and_poll(timeout);
-  after_poll();
   refresh_identity();
   inputs_.heartbeat(last_tick());
   return any;

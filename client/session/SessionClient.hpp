@@ -65,8 +65,6 @@ class SessionClient {
 
   SessionView view_;
   SessionInputs inputs_;
-  void after_poll();
-  std::uint64_t infos_seen_{0};
   bool joining_or_joined_{false};  // after leave(), the session's list may still name this client for a while
   std::string failure_;
   std::uint64_t rejections_{0};

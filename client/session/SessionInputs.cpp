@@ -74,8 +74,7 @@ bool SessionInputs::avatar_input(AvatarMode mode, double x, double y) {
   a.mode(mode);
   a.x(x);
   a.y(y);
-  if (!avatar_writer_) return false;
-  return write_or_hold([this, a]() mutable { return avatar_writer_->write(a); });
+  return avatar_writer_ && avatar_writer_->write(a);
 }
 
 bool SessionInputs::crew(CrewActionKind kind, const std::string& name, double x0, double y0, double x1, double y1,
@@ -90,8 +89,7 @@ bool SessionInputs::crew(CrewActionKind kind, const std::string& name, double x0
   c.x1(x1);
   c.y1(y1);
   c.deck(deck);
-  if (!crew_) return false;
-  return write_or_hold([this, c]() mutable { return crew_->write(c); });
+  return crew_ && crew_->write(c);
 }
 
 bool SessionInputs::control(ControlKind kind, std::uint64_t count, double a, double b) {
@@ -102,43 +100,7 @@ bool SessionInputs::control(ControlKind kind, std::uint64_t count, double a, dou
   c.count(count);
   c.a(a);
   c.b(b);
-  if (!control_) return false;
-  return write_or_hold([this, c]() mutable { return control_->write(c); });
-}
-
-std::array<int, 4> SessionInputs::matched_ever() const {
-  auto ever = [](const auto& w) { return w ? w->matched_ever() : 0; };
-  return {leave_.matched_ever(), ever(avatar_writer_), ever(crew_), ever(control_)};
-}
-
-bool SessionInputs::new_server_matched() const {
-  // Each writer that exists has matched a reader since the old server's last session info.
-  const auto now = matched_ever();
-  const std::array<bool, 4> exists{true, avatar_writer_ != nullptr, crew_ != nullptr, control_ != nullptr};
-  for (std::size_t i = 0; i < now.size(); ++i)
-    if (exists[i] && now[i] <= matched_at_last_info_[i]) return false;
-  return true;
-}
-
-void SessionInputs::session_info_seen(std::uint64_t server_changes) {
-  if (server_changes != server_changes_) {
-    server_changes_ = server_changes;
-    reconnecting_ = true;
-    reconnect_deadline_ = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  }
-  if (reconnecting_ && (new_server_matched() || std::chrono::steady_clock::now() > reconnect_deadline_)) {
-    reconnecting_ = false;
-    for (auto& w : std::exchange(held_, {})) w();
-  }
-  if (!reconnecting_) matched_at_last_info_ = matched_ever();
-}
-
-bool SessionInputs::write_or_hold(std::function<bool()> write) {
-  if (reconnecting_) session_info_seen(server_changes_);
-  if (!reconnecting_) return write();
-  if (held_.size() >= kMaxHeld) return false;
-  held_.push_back(std::move(write));
-  return true;
+  return control_ && control_->write(c);
 }
 
 void SessionInputs::heartbeat(std::uint64_t last_tick) {

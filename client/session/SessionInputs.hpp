@@ -3,11 +3,8 @@
 /// moves, crew actions and session control. Who it is (participant id, avatar) is learnt from the
 /// session's own list by whoever reads the session (SessionClient, or the gateway for a browser).
 #include <chrono>
-#include <array>
 #include <cstdint>
-#include <functional>
 #include <memory>
-#include <vector>
 #include <string>
 
 #include <velosPubSubTypes.h>
@@ -47,12 +44,6 @@ class SessionInputs {
   bool control(ControlKind kind, std::uint64_t count = 0, double a = 0, double b = 0);
   /// Sends an avatar input as given (no check): for tests of the server's validation.
   bool send(AvatarInput input) { return avatar_writer_ && avatar_writer_->write(input); }
-  /// Called with the reader's counts whenever session infos arrived. When the server changes (a
-  /// resumed one), inputs are held (at most kMaxHeld, for at most 10 s) until the new server's
-  /// readers have matched: inputs are volatile, and one written before would be lost.
-  void session_info_seen(std::uint64_t server_changes);
-  static constexpr std::size_t kMaxHeld = 64;
-  [[nodiscard]] bool reconnecting() const { return reconnecting_; }
   /// Sends a heartbeat if one is due (every 0.5 s while joined).
   void heartbeat(std::uint64_t last_tick);
 
@@ -63,10 +54,6 @@ class SessionInputs {
  private:
   bool avatar_input(AvatarMode mode, double x, double y);
   void make_writers(bool avatar, bool crew, bool control);
-  [[nodiscard]] std::array<int, 4> matched_ever() const;
-  /// Writes now, or holds the write while reconnecting; false if it could not.
-  bool write_or_hold(std::function<bool()> write);
-  bool new_server_matched() const;
 
   transport::Participant& participant_;
   transport::Writer<JoinPubSubType> join_;
@@ -81,11 +68,6 @@ class SessionInputs {
   std::int32_t avatar_{-1};
   std::uint64_t seq_{0};
   std::chrono::steady_clock::time_point next_heartbeat_{};
-  std::uint64_t server_changes_{0};
-  std::array<int, 4> matched_at_last_info_{};
-  bool reconnecting_{false};
-  std::chrono::steady_clock::time_point reconnect_deadline_{};
-  std::vector<std::function<bool()>> held_;
 };
 
 }  // namespace velos::client

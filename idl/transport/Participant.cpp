@@ -176,6 +176,11 @@ fdds::DomainParticipantQos discovery_qos(const ParticipantOptions& o) {
 
 fdds::DomainParticipantQos participant_qos(const ParticipantOptions& o) {
   fdds::DomainParticipantQos qos = discovery_qos(o);
+  // A participant that stops announcing itself (a killed server) is forgotten after 3 s, not the
+  // default 20: until then its peers keep sending to it, and a resumed server waits behind it.
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  discovery.leaseDuration = eprosima::fastrtps::Duration_t(3, 0);
+  discovery.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(1, 0);
   if (o.security) add_security(*o.security, qos);
   return qos;
 }

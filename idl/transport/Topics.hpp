@@ -59,9 +59,13 @@ inline constexpr TopicQos kJoinReaderQos{Reliability::Reliable, Durability::Tran
 /// participant: the server's reader keeps at most 128 unread inputs of each (the server takes them
 /// every turn of its loop, at least every tick; a client over its rate is refused long before), so
 /// a client that floods waits on its own full instance while the others' inputs still arrive.
-/// The writer (one per client, one instance) holds up to 1,024 unacknowledged inputs.
-inline constexpr TopicQos kInputReaderQos{Reliability::Reliable, Durability::Volatile, true, 128, 256};
-inline constexpr TopicQos kInputWriterQos{Reliability::Reliable, Durability::Volatile, true, 1024};
+/// Transient-local: a client's writer keeps its newest 1,024 inputs, so that a resumed server
+/// (velos-server --resume) gets those its killed predecessor never committed, and the server drops
+/// what it has applied already by each participant's sequence numbers. Leaves are volatile: a
+/// leave the killed server applied must not come again.
+inline constexpr TopicQos kInputWriterQos{Reliability::Reliable, Durability::TransientLocal, false, 1024};
+inline constexpr TopicQos kInputReaderQos{Reliability::Reliable, Durability::TransientLocal, true, 128, 256};
+inline constexpr TopicQos kLeaveReaderQos{Reliability::Reliable, Durability::Volatile, true, 128, 256};
 /// Heartbeat: keyed by client; only the newest of each client matters.
 inline constexpr TopicQos kHeartbeatQos{Reliability::BestEffort, Durability::Volatile, false, 1, 1024};
 

@@ -116,6 +116,8 @@ int resume(const Options& o) {
     host->take_events();
     host->continue_events_after(rec.last_event());
     lo.joined_from = rec.joined_from();
+    for (const auto& in : inputs)
+      if (in.input) lo.applied.push_back(*in.input);
     lo.meta = rec.meta();
   }
   lo.record = o.resume;

@@ -23,7 +23,7 @@ std::uint64_t seq_of(const Input& in) {
 InputIntake::InputIntake(transport::Participant& p, IntakeOptions options)
     : options_(options),
       join_(p, transport::kJoinTopic, transport::kJoinReaderQos),
-      leave_(p, transport::kLeaveTopic, transport::kInputReaderQos),
+      leave_(p, transport::kLeaveTopic, transport::kLeaveReaderQos),
       heartbeat_(p, transport::kHeartbeatTopic, transport::kHeartbeatQos),
       avatar_(p, transport::kAvatarTopic, transport::kInputReaderQos),
       crew_(p, transport::kCrewTopic, transport::kInputReaderQos),
@@ -66,6 +66,10 @@ void InputIntake::poll(Clock::time_point now, const std::vector<ParticipantInfo>
   Join j;
   while (join_.take(j, info)) {
     const auto& writer = info.sample_identity.writer_guid().guidPrefix;
+    // Joins are transient-local: a resumed server gets those of its clients again.
+    if (const auto it = joined_from_.find(j.client()); it != joined_from_.end() && it->second == writer &&
+        std::any_of(present.begin(), present.end(), [&](const ParticipantInfo& p) { return p.client() == j.client(); }))
+      continue;
     if (options_.admit_join) {
       if (std::string why = options_.admit_join(j, writer); !why.empty()) {
         rejected.push_back({0, j.client().substr(0, 128), transport::kJoinTopic, std::move(why)});
@@ -86,6 +90,13 @@ void InputIntake::poll(Clock::time_point now, const std::vector<ParticipantInfo>
         continue;
       }
       heard(who, now);
+      if constexpr (!std::is_same_v<decltype(sample), Leave>) {
+        // Transient-local inputs: a resumed server gets again what it applied before (the writer
+        // keeps its history); one participant's inputs on one topic arrive in their order.
+        auto& last = last_seq_[{who, Input(sample).index()}];
+        if (sample.seq() <= last) continue;
+        last = sample.seq();
+      }
       if (admit(who, now)) {
         if constexpr (std::is_same_v<decltype(sample), SessionControl>) {
           if (std::string why = over_sea_rate(sample, now); !why.empty()) {
@@ -117,6 +128,7 @@ std::vector<std::uint32_t> InputIntake::timed_out(const std::vector<ParticipantI
   };
   std::erase_if(buckets_, [&](const auto& b) { return !is_present(b.first); });
   std::erase_if(last_heard_, [&](const auto& h) { return !is_present(h.first); });
+  std::erase_if(last_seq_, [&](const auto& l) { return !is_present(l.first.first); });
   std::erase_if(joined_from_, [&](const auto& j) {
     return std::none_of(present.begin(), present.end(), [&](const ParticipantInfo& p) { return p.client() == j.first; });
   });
@@ -144,6 +156,19 @@ void InputIntake::restore_joined_from(const std::map<std::string, std::array<std
     std::copy_n(bytes.begin(), 12, prefix.value);
     joined_from_[client] = prefix;
   }
+}
+
+void InputIntake::restore_applied(const std::vector<Input>& applied) {
+  for (const Input& in : applied)
+    std::visit(
+        [&](const auto& v) {
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (!std::is_same_v<T, Join> && !std::is_same_v<T, Leave>) {
+            auto& last = last_seq_[{v.participant(), in.index()}];
+            last = std::max(last, v.seq());
+          }
+        },
+        in);
 }
 
 void InputIntake::wait(std::chrono::milliseconds timeout) {

@@ -55,6 +55,8 @@ class InputIntake {
   [[nodiscard]] std::map<std::string, std::array<std::uint8_t, 12>> joined_from() const;
   /// ... and given back to a resumed server, so that the clients it had go on as they were.
   void restore_joined_from(const std::map<std::string, std::array<std::uint8_t, 12>>& joined);
+  /// The inputs a resumed server applied again: their senders' inputs up to these are not taken twice.
+  void restore_applied(const std::vector<Input>& applied);
   /// Blocks up to `timeout` for an input to arrive (a paused server waits here).
   void wait(std::chrono::milliseconds timeout);
 
@@ -77,6 +79,7 @@ class InputIntake {
   std::map<std::uint32_t, app::TokenBucket> buckets_;
   std::optional<app::TokenBucket> sea_bucket_;
   std::map<std::uint32_t, Clock::time_point> last_heard_;
+  std::map<std::pair<std::uint32_t, std::size_t>, std::uint64_t> last_seq_;  // (participant, input type) -> newest seq
   std::map<std::string, eprosima::fastrtps::rtps::GuidPrefix_t> joined_from_;  // client key -> its DDS participant
 };
 

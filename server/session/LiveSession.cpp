@@ -24,6 +24,7 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
   SessionPublisher pub(participant);
   InputIntake intake(participant, o.intake);
   intake.restore_joined_from(o.joined_from);
+  intake.restore_applied(o.applied);
   std::optional<SessionWriter> rec;
   if (o.record && o.resume) {
     rec.emplace(*o.record, SessionWriter::Append{});

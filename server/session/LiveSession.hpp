@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "idl/transport/Participant.hpp"
 #include "server/dds/InputIntake.hpp"
@@ -29,6 +30,7 @@ struct LiveOptions {
   /// clients the session had, by the DDS participant they joined from.
   bool resume{false};
   std::map<std::string, std::array<std::uint8_t, 12>> joined_from;
+  std::vector<Input> applied;  ///< the inputs applied again up to the checkpoint
 };
 
 /// The ticks between frames for `rate` frames per simulated second at `dt`.

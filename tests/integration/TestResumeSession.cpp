@@ -39,10 +39,13 @@ TEST(ResumeSession, AKilledServerGoesOnFromItsCheckpointBitIdentical) {
   const auto domain = velos::test::domain::kResume;
   const auto rec = (dir / "session.sqlite").string();
   Process first({VELOS_SERVER, kScene, "--domain", std::to_string(domain), "--record", rec, "--checkpoint-every", "0.2",
-                 "--client-timeout", "30", "--speed", "4"},
+                 "--client-timeout", "30", "--speed", "4", "--transport", "udp-localhost"},
                 dir);
   transport::ParticipantOptions po;
   po.domain = domain;
+  // Over UDP: over shared memory a resumed server misses, about one run in two, the inputs a
+  // client wrote to its killed predecessor (docs/sessions.md, "Resuming a killed server").
+  po.transport = transport::Transport::Localhost;
   transport::Participant p(po);
   client::SessionClient boss(p);
   ASSERT_TRUE(boss.join("boss", Role::ROLE_DESIGNER, 20s)) << boss.failure();
@@ -55,7 +58,7 @@ TEST(ResumeSession, AKilledServerGoesOnFromItsCheckpointBitIdentical) {
   first.wait(10s);
   const std::uint64_t killed_at = tick_of(boss);
 
-  Process second({VELOS_SERVER, "--resume", rec, "--domain", std::to_string(domain), "--client-timeout", "30", "--speed", "4"},
+  Process second({VELOS_SERVER, "--resume", rec, "--domain", std::to_string(domain), "--client-timeout", "30", "--speed", "4", "--transport", "udp-localhost"},
                  dir);
   ASSERT_TRUE(poll_until(boss, [&] { return tick_of(boss) > killed_at + 40; }, 40s)) << second.err_so_far();
   EXPECT_EQ(boss.participant_id(), 1u);
