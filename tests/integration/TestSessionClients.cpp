@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <thread>
 #include <fstream>
 #include <limits>
 
@@ -205,6 +207,64 @@ TEST(SessionClients, ImpersonationIsRefused) {
   ASSERT_TRUE(poll_until(boss, [&] { return boss.rejections() > 0; }, 5s));
   EXPECT_NE(boss.last_rejection().find("joined from another DDS participant"), std::string::npos) << boss.last_rejection();
   // The session is still the designer's to run.
+  ASSERT_TRUE(boss.control(ControlKind::CONTROL_STOP));
+  EXPECT_EQ(server.wait(20s).exit_code, 0);
+}
+
+// One client flooding cannot delay the others: inputs are keyed by participant, and the server's
+// reader holds at most 128 unread of each, so the flood waits on its own share. While a passenger
+// writes as fast as it can, a designer's door is opened within a second.
+TEST(SessionClients, AFloodingClientDoesNotDelayTheOthers) {
+  const auto dir = velos::test::fresh_dir("flood-others");
+  const auto domain = velos::test::domain::kFloodOthers;
+  Process server({VELOS_SERVER, kScene, "--domain", std::to_string(domain), "--client-timeout", "30"}, dir);
+  transport::Participant p(on(domain, "flood")), q(on(domain, "boss"));
+  client::SessionClient pax(p), boss(q);
+  ASSERT_TRUE(pax.join("pax", Role::ROLE_PASSENGER, 20s)) << pax.failure();
+  ASSERT_TRUE(boss.join("boss", Role::ROLE_DESIGNER, 20s)) << boss.failure();
+  std::atomic<bool> flooding{true};
+  std::atomic<std::uint64_t> written{0};
+  std::thread flood([&] {
+    while (flooding) written += pax.move(0.3, 0.0) ? 1 : 0;
+  });
+  std::this_thread::sleep_for(500ms);
+  bool opened = false;
+  auto seen = boss.view().on_event;
+  boss.view().on_event = [&](const Event& e) {
+    opened |= e.kind() == EventKind::EVENT_DOOR_OPENED && e.subject() == "D3";
+    seen(e);
+  };
+  const auto sent = std::chrono::steady_clock::now();
+  ASSERT_TRUE(boss.crew(CrewActionKind::CREW_OPEN_DOOR, "D3"));
+  const bool in_time = poll_until(boss, [&] { return opened; }, 5s);
+  const auto took = std::chrono::steady_clock::now() - sent;
+  flooding = false;
+  flood.join();
+  ASSERT_TRUE(in_time);
+  EXPECT_LT(took, 1s) << std::chrono::duration<double>(took).count() << " s, beside " << written.load() << " inputs of the flood";
+  EXPECT_GT(written.load(), 1000u);
+  ASSERT_TRUE(boss.control(ControlKind::CONTROL_STOP));
+  EXPECT_EQ(server.wait(20s).exit_code, 0);
+}
+
+// Sea-state and heading changes each rebuild the ship's motion: the session takes at most one a
+// second (two at once, a sea state with its heading), whoever sends them.
+TEST(SessionClients, SeaStateChangesAreHeldToTheirOwnRate) {
+  const auto dir = velos::test::fresh_dir("sea-rate");
+  const auto domain = velos::test::domain::kSeaRate;
+  Process server({VELOS_SERVER, kScene, "--case", "beam-sea", "--domain", std::to_string(domain), "--client-timeout", "30"}, dir);
+  transport::Participant p(on(domain, "boss"));
+  client::SessionClient boss(p);
+  ASSERT_TRUE(boss.join("boss", Role::ROLE_DESIGNER, 20s)) << boss.failure();
+  for (int k = 0; k < 5; ++k) ASSERT_TRUE(boss.control(ControlKind::CONTROL_SEA_STATE, 0, 2.0 + k, 10.0));
+  ASSERT_TRUE(poll_until(boss, [&] { return boss.rejections() >= 3; }, 10s)) << boss.rejections();
+  EXPECT_NE(boss.last_rejection().find("sea-state and heading changes: at most 1 per s"), std::string::npos) << boss.last_rejection();
+  // A second later the session takes one again.
+  std::this_thread::sleep_for(1200ms);
+  const auto before = boss.rejections();
+  ASSERT_TRUE(boss.control(ControlKind::CONTROL_HEADING, 0, 0.5));
+  ASSERT_TRUE(poll_until(boss, [&] { return boss.view().session() && std::abs(boss.view().session()->heading() - 0.5) < 1e-9; }, 10s));
+  EXPECT_EQ(boss.rejections(), before);
   ASSERT_TRUE(boss.control(ControlKind::CONTROL_STOP));
   EXPECT_EQ(server.wait(20s).exit_code, 0);
 }

@@ -38,6 +38,7 @@ inline constexpr std::uint32_t kSecureGateway = 131;
 inline constexpr std::uint32_t kFloodOthers = 132;
 inline constexpr std::uint32_t kResume = 133;
 inline constexpr std::uint32_t kResumeRefused = 134;
+inline constexpr std::uint32_t kSeaRate = 135;
 inline constexpr std::uint32_t kGatewayBench = 191;
 // The browser tests (tests/web/) take theirs from 150..189.
 inline constexpr std::uint32_t kSessionBench = 190;
