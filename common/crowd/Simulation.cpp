@@ -164,6 +164,13 @@ void Simulation::remove_avatar(std::uint32_t id) {
   crowd_.status[i] = AgentStatus::Removed;
   crowd_.velocity[i] = Vec2::Zero();
   avatar_command_[id] = AvatarCommand{};
+  removed_at_[id] = tick();
+}
+
+std::optional<std::uint64_t> Simulation::removed_at(std::uint32_t id) const {
+  const auto it = removed_at_.find(id);
+  if (it == removed_at_.end()) return std::nullopt;
+  return it->second;
 }
 
 void Simulation::redirect(std::span<const std::uint32_t> ids, std::uint16_t deck, const Vec2& goal) {

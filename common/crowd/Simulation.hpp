@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -95,6 +96,8 @@ class Simulation {
   /// The avatar leaves: it stops being an obstacle (status Removed).
   void remove_avatar(std::uint32_t id);
   [[nodiscard]] bool is_present_avatar(std::uint32_t id) const;
+  /// The tick agent `id` was removed at (an avatar that left), or none.
+  [[nodiscard]] std::optional<std::uint64_t> removed_at(std::uint32_t id) const;
 
   [[nodiscard]] std::uint64_t tick() const { return tick_; }
   [[nodiscard]] double time() const { return static_cast<double>(tick_) * config_.dt; }
@@ -168,6 +171,7 @@ class Simulation {
   std::vector<std::vector<std::uint32_t>> followers_;  // by id, of ids
   std::vector<std::uint32_t> slot_of_;                 // by id
   std::vector<AvatarCommand> avatar_command_;          // by id (unused for the others)
+  std::map<std::uint32_t, std::uint64_t> removed_at_;  // avatar id -> the tick it left at
   std::size_t avatars_{0};
   ship::PointBatch points_;
   ship::PointBatchResult tipping_;

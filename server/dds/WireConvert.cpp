@@ -1,6 +1,7 @@
 #include "server/dds/WireConvert.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <ctime>
 
 namespace velos::server {
@@ -20,10 +21,24 @@ std::uint64_t monotonic_ns() {
   return static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000ull + static_cast<std::uint64_t>(ts.tv_nsec);
 }
 
+std::vector<std::uint32_t> ids_on_the_wire(const crowd::Simulation& sim) {
+  const std::size_t n = sim.crowd().size();
+  const auto shown = static_cast<std::uint64_t>(std::ceil(kRemovedAvatarShown / sim.dt()));
+  std::vector<std::uint32_t> ids;
+  ids.reserve(n);
+  for (std::uint32_t id = 0; id < n; ++id) {
+    const auto gone = sim.removed_at(id);
+    if (gone && sim.tick() >= *gone + shown) continue;
+    ids.push_back(id);
+  }
+  return ids;
+}
+
 void to_wire(const crowd::Simulation& sim, std::uint64_t stamp_ns, std::vector<AgentFrame>& chunks,
              std::size_t per_chunk) {
   const crowd::Crowd& c = sim.crowd();
-  const std::size_t n = c.size();
+  const std::vector<std::uint32_t> ids = ids_on_the_wire(sim);
+  const std::size_t n = ids.size();
   const std::size_t count = std::max<std::size_t>(1, (n + per_chunk - 1) / per_chunk);
   chunks.resize(count);
   for (std::size_t k = 0; k < count; ++k) {
@@ -38,10 +53,11 @@ void to_wire(const crowd::Simulation& sim, std::uint64_t stamp_ns, std::vector<A
     f.total(static_cast<uint32_t>(n));
     auto& agents = f.agents();
     agents.resize(last - first);
-    for (std::size_t id = first; id < last; ++id) {
-      const std::size_t i = sim.slot_of(static_cast<std::uint32_t>(id));
-      AgentState& a = agents[id - first];
-      a.id(static_cast<uint32_t>(id));
+    for (std::size_t k2 = first; k2 < last; ++k2) {
+      const std::uint32_t id = ids[k2];
+      const std::size_t i = sim.slot_of(id);
+      AgentState& a = agents[k2 - first];
+      a.id(id);
       a.deck(c.deck[i]);
       a.x(static_cast<float>(c.position[i].x()));
       a.y(static_cast<float>(c.position[i].y()));

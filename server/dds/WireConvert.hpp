@@ -11,8 +11,15 @@
 
 namespace velos::server {
 
-/// The tick's agents in id order, split into chunks of at most `per_chunk` (at least one chunk,
-/// empty for an empty crowd). `stamp_ns` goes into every chunk.
+/// s of simulated time an avatar that left is still sent, with status removed: long enough for
+/// every client to see it go; then its slot is no longer sent (frames do not grow with every join).
+inline constexpr double kRemovedAvatarShown = 2.0;
+
+/// The ids sent at this tick: every agent but the avatars that left kRemovedAvatarShown ago.
+[[nodiscard]] std::vector<std::uint32_t> ids_on_the_wire(const crowd::Simulation& sim);
+
+/// The tick's agents on the wire (ids_on_the_wire) in id order, split into chunks of at most
+/// `per_chunk` (at least one chunk, empty for an empty crowd). `stamp_ns` goes into every chunk.
 void to_wire(const crowd::Simulation& sim, std::uint64_t stamp_ns, std::vector<AgentFrame>& chunks,
              std::size_t per_chunk = transport::kAgentsPerChunk);
 void to_wire(const crowd::Simulation& sim, ShipState& out);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 #include "common/crowd/Simulation.hpp"
@@ -70,4 +71,40 @@ TEST(WireConvert, LargeCrowdIsSplitIntoChunksUnder64KB) {
     EXPECT_LT(type.getSerializedSizeProvider(&copy)(), 64u * 1024u);
   }
   EXPECT_EQ(next, 4500u);
+}
+
+// An avatar that left is sent with status removed for kRemovedAvatarShown of simulated time, then
+// not at all: frames do not grow with every join of a long session. The others keep their ids.
+TEST(WireConvert, ADepartedAvatarIsSentAWhileThenNoMore) {
+  crowd::Crowd c;
+  crowd::AgentSpec a;
+  a.position = Vec2(0, 0);
+  a.goal = Vec2(20, 0);
+  c.add(a);
+  crowd::Mind m;
+  m.behaviours = {{crowd::BehaviourKind::Seek, 1.0, {}}};
+  crowd::SimulationConfig cfg;
+  cfg.dt = 0.1;
+  crowd::Simulation sim(std::move(c), {m}, std::make_shared<ship::StillWater>(), cfg);
+  crowd::AgentSpec first, second;
+  first.position = Vec2(5, 0);
+  second.position = Vec2(5, 3);
+  const std::uint32_t gone = sim.add_avatar(first), stays = sim.add_avatar(second);
+  sim.step();
+  sim.remove_avatar(gone);
+  const std::uint64_t left_at = sim.tick();
+  std::vector<AgentFrame> chunks;
+  const auto shown_ticks = static_cast<std::uint64_t>(std::ceil(server::kRemovedAvatarShown / cfg.dt));
+  while (sim.tick() < left_at + shown_ticks) {
+    server::to_wire(sim, 0, chunks);
+    ASSERT_EQ(chunks[0].agents().size(), 3u) << "at tick " << sim.tick();
+    EXPECT_EQ(chunks[0].agents()[gone].status(), transport::agent_status::kRemoved);
+    sim.step();
+  }
+  server::to_wire(sim, 0, chunks);
+  ASSERT_EQ(chunks[0].total(), 2u);
+  ASSERT_EQ(chunks[0].agents().size(), 2u);
+  EXPECT_EQ(chunks[0].agents()[0].id(), 0u);
+  EXPECT_EQ(chunks[0].agents()[1].id(), stays);
+  EXPECT_EQ(server::ids_on_the_wire(sim), (std::vector<std::uint32_t>{0u, stays}));
 }
