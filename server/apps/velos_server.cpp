@@ -87,6 +87,9 @@ int resume(const Options& o) {
     host = server::host_of_recording(rec);
     const auto inputs = rec.inputs();
     const auto ticks = rec.frame_ticks();
+    if (!rec.damage().empty())
+      throw scene::InputError(o.resume, 0, 0, "the recording is damaged (" + rec.damage() + "): it cannot be resumed",
+                              "an intact recording (velos-server --replay shows what is left of it)");
     const std::set<std::pair<std::uint32_t, std::uint64_t>> recorded(ticks.begin(), ticks.end());
     std::vector<AgentFrame> chunks;
     std::string differs;

@@ -91,11 +91,10 @@ void InputIntake::poll(Clock::time_point now, const std::vector<ParticipantInfo>
       }
       heard(who, now);
       if constexpr (!std::is_same_v<decltype(sample), Leave>) {
-        // Transient-local inputs: a resumed server gets again what it applied before (the writer
-        // keeps its history); one participant's inputs on one topic arrive in their order.
-        auto& last = last_seq_[{who, Input(sample).index()}];
-        if (sample.seq() <= last) continue;
-        last = sample.seq();
+        // Transient-local inputs: a resumed server gets again, from each writer's history, what
+        // the recording says was applied before; it is not applied twice.
+        const auto it = applied_seq_.find({who, Input(sample).index()});
+        if (it != applied_seq_.end() && sample.seq() <= it->second) continue;
       }
       if (admit(who, now)) {
         if constexpr (std::is_same_v<decltype(sample), SessionControl>) {
@@ -128,7 +127,7 @@ std::vector<std::uint32_t> InputIntake::timed_out(const std::vector<ParticipantI
   };
   std::erase_if(buckets_, [&](const auto& b) { return !is_present(b.first); });
   std::erase_if(last_heard_, [&](const auto& h) { return !is_present(h.first); });
-  std::erase_if(last_seq_, [&](const auto& l) { return !is_present(l.first.first); });
+  std::erase_if(applied_seq_, [&](const auto& l) { return !is_present(l.first.first); });
   std::erase_if(joined_from_, [&](const auto& j) {
     return std::none_of(present.begin(), present.end(), [&](const ParticipantInfo& p) { return p.client() == j.first; });
   });
@@ -164,7 +163,7 @@ void InputIntake::restore_applied(const std::vector<Input>& applied) {
         [&](const auto& v) {
           using T = std::decay_t<decltype(v)>;
           if constexpr (!std::is_same_v<T, Join> && !std::is_same_v<T, Leave>) {
-            auto& last = last_seq_[{v.participant(), in.index()}];
+            auto& last = applied_seq_[{v.participant(), in.index()}];
             last = std::max(last, v.seq());
           }
         },

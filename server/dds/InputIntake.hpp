@@ -79,7 +79,8 @@ class InputIntake {
   std::map<std::uint32_t, app::TokenBucket> buckets_;
   std::optional<app::TokenBucket> sea_bucket_;
   std::map<std::uint32_t, Clock::time_point> last_heard_;
-  std::map<std::pair<std::uint32_t, std::size_t>, std::uint64_t> last_seq_;  // (participant, input type) -> newest seq
+  // (participant, input type) -> the newest seq a resumed server applied again from the recording
+  std::map<std::pair<std::uint32_t, std::size_t>, std::uint64_t> applied_seq_;
   std::map<std::string, eprosima::fastrtps::rtps::GuidPrefix_t> joined_from_;  // client key -> its DDS participant
 };
 

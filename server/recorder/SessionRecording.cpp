@@ -304,6 +304,15 @@ SessionReader::SessionReader(const std::filesystem::path& file) : file_(file.str
                             std::string("format '") + kRecordingFormat + "'");
   }
   frame_ = prepare("SELECT agent, deck, x, y, vx, vy, status, flags FROM frames WHERE run = ? AND tick = ? ORDER BY agent;");
+  // A truncated or damaged file opens; its pages say so (SQLite keeps no checksums of values, so
+  // this finds damage to its structure, not to a number inside a row).
+  sqlite3_stmt* check = nullptr;
+  if (sqlite3_prepare_v2(db_, "PRAGMA quick_check(1);", -1, &check, nullptr) == SQLITE_OK) {
+    const int rc = sqlite3_step(check);
+    if (rc == SQLITE_ROW && column_text(check, 0) != "ok") damage_ = column_text(check, 0);
+    else if (rc != SQLITE_ROW && rc != SQLITE_DONE) damage_ = sqlite3_errmsg(db_);
+  }
+  sqlite3_finalize(check);
 }
 
 sqlite3_stmt* SessionReader::prepare(const char* sql) const {
@@ -315,6 +324,13 @@ sqlite3_stmt* SessionReader::prepare(const char* sql) const {
                             "the tables meta, inputs, frames and events of velos-server --record");
   }
   return s;
+}
+
+bool SessionReader::row(sqlite3_stmt* s, const char* table) const {
+  const int rc = sqlite3_step(s);
+  if (rc == SQLITE_ROW) return true;
+  if (rc != SQLITE_DONE && damage_.empty()) damage_ = std::string("table ") + table + ": " + sqlite3_errmsg(db_);
+  return false;
 }
 
 SessionReader::~SessionReader() {
@@ -331,7 +347,7 @@ const std::string& SessionReader::meta(const std::string& key) const {
 std::vector<RecordedInput> SessionReader::inputs() const {
   std::vector<RecordedInput> out;
   sqlite3_stmt* s = prepare("SELECT seq, run, tick, topic, participant, cdr FROM inputs ORDER BY seq;");
-  while (sqlite3_step(s) == SQLITE_ROW) {
+  while (row(s, "inputs")) {
     RecordedInput r;
     r.run = static_cast<std::uint32_t>(sqlite3_column_int64(s, 1));
     r.tick = static_cast<std::uint64_t>(sqlite3_column_int64(s, 2));
@@ -355,7 +371,7 @@ std::vector<RecordedInput> SessionReader::inputs() const {
 std::vector<std::pair<std::uint32_t, std::uint64_t>> SessionReader::frame_ticks() const {
   std::vector<std::pair<std::uint32_t, std::uint64_t>> out;
   sqlite3_stmt* s = prepare("SELECT DISTINCT run, tick FROM frames ORDER BY run, tick;");
-  while (sqlite3_step(s) == SQLITE_ROW)
+  while (row(s, "frames"))
     out.emplace_back(static_cast<std::uint32_t>(sqlite3_column_int64(s, 0)), static_cast<std::uint64_t>(sqlite3_column_int64(s, 1)));
   sqlite3_finalize(s);
   return out;
@@ -368,7 +384,7 @@ std::vector<RecordedShip> SessionReader::ships() const {
   sqlite3_finalize(probe);
   if (!present) return out;  // recordings made before the ship was recorded
   sqlite3_stmt* s = prepare("SELECT run, tick, t, surge, sway, heave, roll, pitch, yaw, hs, tp, heading FROM ship ORDER BY run, tick;");
-  while (sqlite3_step(s) == SQLITE_ROW) {
+  while (row(s, "ship")) {
     RecordedShip r;
     r.run = static_cast<std::uint32_t>(sqlite3_column_int64(s, 0));
     r.tick = static_cast<std::uint64_t>(sqlite3_column_int64(s, 1));
@@ -405,7 +421,7 @@ JoinedFrom SessionReader::joined_from() const {
   sqlite3_finalize(probe);
   if (!present) return out;
   sqlite3_stmt* s = prepare("SELECT client, guid FROM joined_from;");
-  while (sqlite3_step(s) == SQLITE_ROW) {
+  while (row(s, "joined_from")) {
     std::array<std::uint8_t, 12> g{};
     if (sqlite3_column_bytes(s, 1) != static_cast<int>(g.size())) continue;
     std::copy_n(static_cast<const std::uint8_t*>(sqlite3_column_blob(s, 1)), g.size(), g.begin());
@@ -428,7 +444,7 @@ std::vector<AgentState> SessionReader::frame(std::uint32_t run, std::uint64_t ti
   sqlite3_reset(frame_);
   sqlite3_bind_int64(frame_, 1, run);
   sqlite3_bind_int64(frame_, 2, static_cast<sqlite3_int64>(tick));
-  while (sqlite3_step(frame_) == SQLITE_ROW) {
+  while (row(frame_, "frames")) {
     AgentState a;
     a.id(static_cast<uint32_t>(sqlite3_column_int64(frame_, 0)));
     a.deck(static_cast<uint16_t>(sqlite3_column_int(frame_, 1)));
@@ -446,7 +462,7 @@ std::vector<AgentState> SessionReader::frame(std::uint32_t run, std::uint64_t ti
 std::vector<Event> SessionReader::events() const {
   std::vector<Event> out;
   sqlite3_stmt* s = prepare("SELECT seq, tick, t, kind, agent, participant, client, subject, detail FROM events ORDER BY seq;");
-  while (sqlite3_step(s) == SQLITE_ROW) {
+  while (row(s, "events")) {
     Event e;
     e.seq(static_cast<std::uint64_t>(sqlite3_column_int64(s, 0)));
     e.tick(static_cast<std::uint64_t>(sqlite3_column_int64(s, 1)));

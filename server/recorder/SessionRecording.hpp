@@ -123,14 +123,20 @@ class SessionReader {
   [[nodiscard]] JoinedFrom joined_from() const;
   /// The highest event sequence number recorded (0 if none).
   [[nodiscard]] std::uint64_t last_event() const;
+  /// Why the file is damaged (truncated, or a page overwritten), if it is; empty if every read so
+  /// far reached its end. A read that meets the damage returns the rows before it.
+  [[nodiscard]] const std::string& damage() const { return damage_; }
 
  private:
   sqlite3_stmt* prepare(const char* sql) const;
+  /// Steps `s`: true for a row. An error ends the read there, noted in damage_.
+  bool row(sqlite3_stmt* s, const char* table) const;
 
   sqlite3* db_{nullptr};
   sqlite3_stmt* frame_{nullptr};
   std::map<std::string, std::string> meta_;
   std::string file_;
+  mutable std::string damage_;
 };
 
 }  // namespace velos::server

@@ -48,6 +48,9 @@ int replay_session(const std::filesystem::path& file, transport::Participant* pa
   const std::vector<RecordedInput> inputs = rec.inputs();
   const auto ticks = rec.frame_ticks();
   const std::set<std::pair<std::uint32_t, std::uint64_t>> recorded(ticks.begin(), ticks.end());
+  if (!rec.damage().empty())
+    std::fprintf(stderr, "velos-server: %s is damaged (%s): replaying its %zu inputs and %zu frames before the damage\n",
+                 file.c_str(), rec.damage().c_str(), inputs.size(), recorded.size());
   if (!recorded.count({0u, 0ull}))
     throw scene::InputError(file.string(), 0, 0, "the recording has no frame at its start (run 0, tick 0)",
                             "a whole session recording written by velos-server --record");
@@ -114,6 +117,10 @@ int replay_session(const std::filesystem::path& file, transport::Participant* pa
   }
   std::printf("replay of %s: %zu frames and %zu inputs, every frame identical to the recording\n", file.c_str(), compared,
               inputs.size());
+  if (!rec.damage().empty()) {
+    std::fprintf(stderr, "velos-server: %s: only what came before the damage was checked (%s)\n", file.c_str(), rec.damage().c_str());
+    return app::kExitFailure;
+  }
   return app::kExitOk;
 }
 

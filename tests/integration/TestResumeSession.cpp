@@ -64,7 +64,15 @@ TEST(ResumeSession, AKilledServerGoesOnFromItsCheckpointBitIdentical) {
   EXPECT_EQ(boss.participant_id(), 1u);
   EXPECT_EQ(boss.avatar(), avatar);
   ASSERT_TRUE(boss.move(0.0, 0.4));  // taken as from the same client as before the kill
-  ASSERT_TRUE(poll_until(boss, [&] { return tick_of(boss) > killed_at + 60; }, 20s));
+  auto avatar_vy = [&] {
+    if (!boss.view().frame()) return 0.0f;
+    for (const auto& a : boss.view().frame()->agents)
+      if (static_cast<std::int32_t>(a.id()) == avatar) return a.vy();
+    return 0.0f;
+  };
+  ASSERT_TRUE(poll_until(boss, [&] { return avatar_vy() > 0.2f; }, 30s)) << "the move after the resume was not applied";
+  const std::uint64_t moved_at = tick_of(boss);
+  ASSERT_TRUE(poll_until(boss, [&] { return tick_of(boss) > moved_at + 40; }, 20s));
   EXPECT_EQ(boss.rejections(), 0u) << boss.last_rejection();
   ASSERT_TRUE(boss.control(ControlKind::CONTROL_STOP));
   const auto done = second.wait(30s);
@@ -83,7 +91,7 @@ TEST(ResumeSession, AKilledServerGoesOnFromItsCheckpointBitIdentical) {
   EXPECT_GT(last_move_tick, killed_at);
   const auto ticks = r.frame_ticks();
   ASSERT_FALSE(ticks.empty());
-  EXPECT_GT(ticks.back().second, killed_at + 60);
+  EXPECT_GT(ticks.back().second, moved_at + 40);
 
   const auto replay = velos::test::run_process({VELOS_SERVER, "--replay", rec}, dir, 120s);
   EXPECT_EQ(replay.exit_code, 0) << replay.err;

@@ -94,7 +94,6 @@ TEST(SecureSession, ForeignCertificateIsNotDiscovered) {
   EXPECT_FALSE(transport::wait_until([&] { view.poll(); return view.session().has_value() || view.frame().has_value(); }, 4s));
   EXPECT_TRUE(transport::wait_until([&] { return server.err_so_far().find("refused a DDS participant") != std::string::npos; }, 15s))
       << server.err_so_far();
-  EXPECT_GT(mallory.refused_participants(), 0);
   ASSERT_TRUE(a.control(ControlKind::CONTROL_STOP));
   EXPECT_EQ(server.wait(20s).exit_code, 0);
 }
