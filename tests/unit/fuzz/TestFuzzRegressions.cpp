@@ -12,7 +12,9 @@
 
 // Every input a fuzzer found a bug with (tests/fuzz/regressions/TARGET/), and every seed of the
 // corpora (tests/fuzz/corpus/TARGET/), through the fuzz target's own body: each must now be
-// handled as the code's contract says (docs/fuzzing.md).
+// handled as the code's contract says (docs/fuzzing.md). Reproducers of bugs reported and not yet
+// fixed wait in regressions/TARGET/open/ (a disabled test: --gtest_also_run_disabled_tests); a
+// fix moves them up a folder.
 
 namespace fs = std::filesystem;
 
@@ -35,10 +37,10 @@ std::vector<fs::path> files_of(const fs::path& root, std::string_view target) {
 }
 
 // Runs every file; the body aborts (a sanitizer) or throws (a broken contract) on a failure.
-std::size_t run_all(const fs::path& root) {
+std::size_t run_all(const fs::path& root, const fs::path& under = {}) {
   std::size_t count = 0;
   for (const auto& target : velos::fuzz::targets())
-    for (const auto& file : files_of(root, target.name)) {
+    for (const auto& file : files_of(root, (fs::path(target.name) / under).string())) {
       SCOPED_TRACE(file.string());
       const auto data = bytes_of(file);
       EXPECT_NO_THROW(target.body(data.data(), data.size()));
@@ -52,5 +54,7 @@ const fs::path kFuzzDir = fs::path(VELOS_SOURCE_DIR) / "tests" / "fuzz";
 }  // namespace
 
 TEST(FuzzRegressions, EveryReproducerIsHandled) { run_all(kFuzzDir / "regressions"); }
+
+TEST(FuzzRegressions, DISABLED_OpenReproducersAreHandled) { run_all(kFuzzDir / "regressions", "open"); }
 
 TEST(FuzzRegressions, EverySeedIsHandled) { EXPECT_GT(run_all(kFuzzDir / "corpus"), 20u); }
