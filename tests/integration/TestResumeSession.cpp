@@ -6,6 +6,7 @@
 #include "client/session/SessionClient.hpp"
 #include "server/recorder/SessionRecording.hpp"
 #include "tests/support/DomainIds.hpp"
+#include "tests/support/PollUntil.hpp"
 #include "tests/support/Process.hpp"
 
 // A server killed with SIGKILL, and the session resumed from its recording's last checkpoint by
@@ -13,19 +14,13 @@
 
 using namespace std::chrono_literals;
 using namespace velos;
+using velos::test::poll_until;
 using velos::test::Process;
 
 namespace {
 
 const std::string kScene = VELOS_SOURCE_DIR "/scenes/ropax-deck5-session";
 
-template <typename Done>
-bool poll_until(client::SessionClient& c, Done done, std::chrono::milliseconds timeout) {
-  return transport::wait_until([&] {
-    c.poll();
-    return done();
-  }, timeout);
-}
 
 std::uint64_t tick_of(const client::SessionClient& c) { return c.view().frame() ? c.view().frame()->tick : 0; }
 

@@ -6,6 +6,7 @@
 #include "idl/transport/Invitation.hpp"
 #include "server/recorder/SessionRecording.hpp"
 #include "tests/support/DomainIds.hpp"
+#include "tests/support/PollUntil.hpp"
 #include "tests/support/Process.hpp"
 #include "tests/support/WireTap.hpp"
 
@@ -15,6 +16,7 @@
 
 using namespace std::chrono_literals;
 using namespace velos;
+using velos::test::poll_until;
 using velos::test::Process;
 namespace fs = std::filesystem;
 
@@ -51,13 +53,6 @@ transport::ParticipantOptions as(const fs::path& invitation, std::uint32_t domai
   return po;
 }
 
-template <typename Done>
-bool poll_until(client::SessionClient& c, Done done, std::chrono::milliseconds timeout) {
-  return transport::wait_until([&] {
-    c.poll();
-    return done();
-  }, timeout);
-}
 
 Process secure_server(const fs::path& session, std::uint32_t domain, const fs::path& work,
                       std::vector<std::string> more = {}) {

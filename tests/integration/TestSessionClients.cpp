@@ -9,12 +9,14 @@
 #include "client/session/SessionClient.hpp"
 #include "idl/transport/AgentCodes.hpp"
 #include "tests/support/DomainIds.hpp"
+#include "tests/support/PollUntil.hpp"
 #include "tests/support/Process.hpp"
 
 // Clients in this process (the client library), the server in its own, over shared memory.
 
 using namespace std::chrono_literals;
 using namespace velos;
+using velos::test::poll_until;
 using velos::test::Process;
 
 namespace {
@@ -28,14 +30,6 @@ transport::ParticipantOptions on(std::uint32_t domain, const std::string& name) 
   return po;
 }
 
-/// Polls `c` until `done()` or `timeout`.
-template <typename Done>
-bool poll_until(client::SessionClient& c, Done done, std::chrono::milliseconds timeout) {
-  return transport::wait_until([&] {
-    c.poll();
-    return done();
-  }, timeout);
-}
 
 const ParticipantInfo* find(const client::SessionClient& c, std::uint32_t id) {
   if (!c.view().session()) return nullptr;
