@@ -11,7 +11,7 @@ usage: tools/sanitize.sh [CTEST ARGS...]
   Configures and builds build-asan/ (gcc, -fsanitize=address,undefined, RelWithDebInfo -O1,
   ninja, ccache) and runs `ctest -L 'unit|integration' -LE web` there with sanitizer options set.
   Environment: VELOS_JOBS (default 2) build and test jobs; VELOS_ASAN_BUILD_DIR (default
-  build-asan); ASAN_OPTIONS / UBSAN_OPTIONS replace the defaults below.
+  build-asan); ASAN_OPTIONS, LSAN_OPTIONS, UBSAN_OPTIONS replace the defaults (see the script).
 USAGE
   exit 0
 fi
@@ -26,9 +26,12 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
 fi
 cmake --build "$build" -j "$jobs"
 
-# new_delete_type_mismatch: Fast DDS 2.9 deletes some objects through a base without a virtual
-# destructor of the right size (inside libfastrtps, not ours). detect_leaks: see docs/fuzzing.md.
-export ASAN_OPTIONS="${ASAN_OPTIONS:-new_delete_type_mismatch=0:detect_leaks=0:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0}"
+# new_delete_type_mismatch: Fast DDS 2.9 deletes some of its objects with the wrong size (inside
+# libfastrtps, not ours). Leaks are checked at every program's exit, except Mesa's: libOSMesa keeps
+# a few hundred bytes of per-thread state after its context is destroyed (docs/fuzzing.md).
+export ASAN_OPTIONS="${ASAN_OPTIONS:-new_delete_type_mismatch=0:detect_leaks=1}"
+printf 'leak:libOSMesa.so\n' >"$build/lsan.supp"
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$build/lsan.supp}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 cd "$build"
 ctest -L 'unit|integration' -LE web -j "$jobs" --output-on-failure "$@"

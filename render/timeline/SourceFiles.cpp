@@ -35,7 +35,11 @@ class Db {
       throw std::runtime_error(file_ + ": cannot be opened as SQLite");
     }
   }
-  ~Db() { sqlite3_close(db_); }
+  ~Db() {
+    // A statement left by an exception mid-read would keep the connection open (and leak it).
+    while (sqlite3_stmt* s = sqlite3_next_stmt(db_, nullptr)) sqlite3_finalize(s);
+    sqlite3_close(db_);
+  }
   Db(const Db&) = delete;
   Db& operator=(const Db&) = delete;
 
