@@ -25,6 +25,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/transport/TransportDescriptorInterface.h>
 
+#include "idl/transport/GuardedType.hpp"
 #include "idl/transport/Topics.hpp"
 
 namespace velos::transport {
@@ -99,7 +100,7 @@ class Participant {
   /// The topic `name` of type `PubSubType` (registered on first use).
   template <typename PubSubType>
   eprosima::fastdds::dds::Topic* topic(const std::string& name) {
-    eprosima::fastdds::dds::TypeSupport type(new PubSubType());
+    eprosima::fastdds::dds::TypeSupport type(new GuardedType<PubSubType>());
     return topic_of(name, type);
   }
 

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/scene/SceneError.hpp"
+#include "idl/transport/GuardedType.hpp"
 #include "idl/transport/Names.hpp"
 
 namespace velos::server {
@@ -25,7 +26,7 @@ std::vector<unsigned char> to_cdr(const typename PubSub::type& v) {
 
 template <typename PubSub>
 typename PubSub::type from_cdr(const void* data, int size) {
-  PubSub type;
+  transport::GuardedType<PubSub> type;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
   std::copy_n(static_cast<const unsigned char*>(data), size, payload.data);
   payload.length = static_cast<std::uint32_t>(size);
@@ -303,7 +304,13 @@ SessionReader::SessionReader(const std::filesystem::path& file) : file_(file.str
     throw scene::InputError(file_, 0, 0, "not a VELOS session recording (format '" + meta_["format"] + "')",
                             std::string("format '") + kRecordingFormat + "'");
   }
-  frame_ = prepare("SELECT agent, deck, x, y, vx, vy, status, flags FROM frames WHERE run = ? AND tick = ? ORDER BY agent;");
+  try {
+    frame_ = prepare("SELECT agent, deck, x, y, vx, vy, status, flags FROM frames WHERE run = ? AND tick = ? ORDER BY agent;");
+  } catch (...) {  // a constructor that throws runs no destructor: the connection is closed here
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
   // A truncated or damaged file opens; its pages say so (SQLite keeps no checksums of values, so
   // this finds damage to its structure, not to a number inside a row).
   sqlite3_stmt* check = nullptr;

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "common/scene/SceneLoader.hpp"
+#include "idl/transport/GuardedType.hpp"
 #include "server/session/SessionHost.hpp"
 #include "tests/fuzz/FuzzBodies.hpp"
 
@@ -38,10 +39,11 @@ std::unique_ptr<server::SessionHost> session_with_everyone() {
   return host;
 }
 
-// As the server's intake and the recording's reader make an input of a sample's bytes.
+// As the server's intake (through DDS) and the recording's reader make an input of a sample's
+// bytes: with the type support that refuses a malformed sample instead of throwing.
 template <typename PubSub>
 std::optional<server::Input> from_cdr(const std::uint8_t* data, std::size_t size) {
-  PubSub type;
+  transport::GuardedType<PubSub> type;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
   std::copy_n(data, size, payload.data);
   payload.length = static_cast<std::uint32_t>(size);
