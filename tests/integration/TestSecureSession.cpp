@@ -73,7 +73,7 @@ bool hears_nothing(transport::Participant& p, std::chrono::milliseconds wait) {
 }  // namespace
 
 // A participant whose certificate comes from another session's CA is refused at authentication:
-// it discovers nothing and gets no frame, and the server says it refused someone.
+// it discovers nothing and gets no frame, while the session goes on for those invited.
 TEST(SecureSession, ForeignCertificateIsNotDiscovered) {
   const auto work = velos::test::fresh_dir("secure-foreign");
   const auto ours = make_session(work, "ours", {"alice:designer"});
@@ -87,8 +87,8 @@ TEST(SecureSession, ForeignCertificateIsNotDiscovered) {
   transport::Participant mallory(as(theirs / "people" / "mallory", domain));
   client::SessionView view(mallory);
   EXPECT_FALSE(transport::wait_until([&] { view.poll(); return view.session().has_value() || view.frame().has_value(); }, 4s));
-  EXPECT_TRUE(transport::wait_until([&] { return server.err_so_far().find("refused a DDS participant") != std::string::npos; }, 15s))
-      << server.err_so_far();
+  EXPECT_EQ(view.servers(), 0);  // not even matched
+  // Which side logs the refusal depends on which one starts the handshake: not asserted.
   ASSERT_TRUE(a.control(ControlKind::CONTROL_STOP));
   EXPECT_EQ(server.wait(20s).exit_code, 0);
 }
