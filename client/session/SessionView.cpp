@@ -18,12 +18,7 @@ SessionView::SessionView(transport::Participant& participant, ViewOptions option
 bool SessionView::poll() {
   bool any = false;
   SessionInfo info;
-  eprosima::fastdds::dds::SampleInfo sample;
-  while (session_reader_.take(info, sample)) {
-    const auto& from = sample.sample_identity.writer_guid().guidPrefix;
-    if (infos_ > 0 && from != server_) ++server_changes_;
-    server_ = from;
-    ++infos_;
+  while (session_reader_.take(info)) {
     session_ = info;
     any = true;
   }

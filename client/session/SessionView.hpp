@@ -34,10 +34,6 @@ class SessionView {
   /// Whole frames received.
   [[nodiscard]] std::uint64_t frames_received() const { return frames_.completed(); }
   [[nodiscard]] std::uint64_t events_received() const { return events_; }
-  /// SessionInfo samples received so far, and how many times the server that writes them changed
-  /// (a killed server resumed by another process: velos-server --resume).
-  [[nodiscard]] std::uint64_t infos_received() const { return infos_; }
-  [[nodiscard]] std::uint64_t server_changes() const { return server_changes_; }
   [[nodiscard]] bool finished() const {
     return session_ && session_->status() == SessionStatus::SESSION_FINISHED;
   }
@@ -64,8 +60,6 @@ class SessionView {
   FrameAssembler frames_;
   AgentFrame scratch_;
   std::uint64_t events_{0};
-  std::uint64_t infos_{0}, server_changes_{0};
-  eprosima::fastrtps::rtps::GuidPrefix_t server_{};
 };
 
 }  // namespace velos::client
