@@ -121,7 +121,6 @@ int resume(const Options& o) {
     lo.joined_from = rec.joined_from();
     for (const auto& in : inputs)
       if (in.input) lo.applied.push_back(*in.input);
-    lo.meta = rec.meta();
   }
   lo.record = o.resume;
   lo.resume = true;
