@@ -1,7 +1,7 @@
 # velos_client: what a program links to join a session, read its state and act; the script language.
 add_library(velos_client STATIC)
 target_sources(velos_client PRIVATE
-  session/FrameAssembler.cpp session/ScriptedSession.cpp session/SessionClient.cpp session/SessionInputs.cpp
+  session/FrameAssembler.cpp session/JoiningClient.cpp session/ScriptedSession.cpp session/SessionClient.cpp session/SessionInputs.cpp
   session/SessionView.cpp
   script/Script.cpp script/ScriptRunner.cpp)
 target_include_directories(velos_client PUBLIC ${PROJECT_SOURCE_DIR})

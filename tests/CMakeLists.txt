@@ -41,7 +41,8 @@ include(unit/demographics/tests.cmake OPTIONAL)
 velos_test(test_idl unit SOURCES unit/idl/TestWireTypes.cpp LIBS velos_idl)
 velos_test(test_server unit SOURCES unit/server/TestWireConvert.cpp unit/server/TestSessionHost.cpp unit/server/TestRecordingDamage.cpp
   LIBS velos_server)
-velos_test(test_client unit SOURCES unit/client/TestSessionView.cpp unit/client/TestFrameAssembler.cpp LIBS velos_client)
+velos_test(test_client unit SOURCES unit/client/TestSessionView.cpp unit/client/TestFrameAssembler.cpp unit/client/TestJoinWindows.cpp
+  LIBS velos_client)
 velos_test(test_client_script unit SOURCES unit/client/TestScript.cpp LIBS velos_client velos_common)
 include(fuzz/bodies.cmake)  # the fuzz targets' bodies, replayed over their seeds and reproducers
 velos_test(test_fuzz_regressions unit SOURCES unit/fuzz/TestFuzzRegressions.cpp ${VELOS_FUZZ_BODIES} LIBS ${VELOS_FUZZ_BODY_LIBS})

@@ -10,6 +10,7 @@
 
 #include "client/script/Script.hpp"
 #include "client/script/ScriptRunner.hpp"
+#include "client/session/JoiningClient.hpp"
 #include "client/session/ScriptedSession.hpp"
 #include "client/session/SessionClient.hpp"
 #include "common/app/CliMain.hpp"
@@ -84,10 +85,8 @@ int run(Options o) {
   po.discovery_server = o.discovery_server;
   po.partition = o.partition;
   if (invitation) po.security = invitation->files;
-  transport::Participant participant(po);
   client::ViewOptions vo;
   vo.reliable_frames = o.reliable;
-  client::SessionClient client(participant, vo);
 
   std::unique_ptr<std::ofstream> frames_csv;
   if (!o.frames_out.empty()) {
@@ -96,29 +95,37 @@ int run(Options o) {
     *frames_csv << "tick,t,agent,deck,x,y,vx,vy,status,flags\n";
   }
   auto next_line = Clock::now();
-  client.view().on_frame = [&](const client::WholeFrame& f) {
-    if (frames_csv) {
-      char buf[160];
-      for (const auto& a : f.agents) {
-        // %.9g: a float printed so that reading it back gives the same float.
-        std::snprintf(buf, sizeof buf, "%llu,%.17g,%u,%u,%.9g,%.9g,%.9g,%.9g,%u,%u\n", static_cast<unsigned long long>(f.tick),
-                      f.sim_time, a.id(), a.deck(), a.x(), a.y(), a.vx(), a.vy(), a.status(), a.flags());
-        *frames_csv << buf;
+  // A retried join makes a new SessionClient: each one gets the frame callback.
+  client::JoiningClient joining(po, vo, [&](client::SessionClient& c) {
+    c.view().on_frame = [&](const client::WholeFrame& f) {
+      if (frames_csv) {
+        char buf[160];
+        for (const auto& a : f.agents) {
+          // %.9g: a float printed so that reading it back gives the same float.
+          std::snprintf(buf, sizeof buf, "%llu,%.17g,%u,%u,%.9g,%.9g,%.9g,%.9g,%u,%u\n", static_cast<unsigned long long>(f.tick),
+                        f.sim_time, a.id(), a.deck(), a.x(), a.y(), a.vx(), a.vy(), a.status(), a.flags());
+          *frames_csv << buf;
+        }
       }
-    }
-    if (o.follow && Clock::now() >= next_line) {
-      print_follow_line(client.view(), f);
-      next_line = Clock::now() + std::chrono::seconds(1);
-    }
-  };
+      if (o.follow && Clock::now() >= next_line) {
+        print_follow_line(c.view(), f);
+        next_line = Clock::now() + std::chrono::seconds(1);
+      }
+    };
+  });
 
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.timeout));
-  if (!client.join(o.name, role, std::chrono::milliseconds(static_cast<long>(std::min(o.join_timeout, o.timeout) * 1000)))) {
-    std::fprintf(stderr, "velos-client: cannot join on domain %u: %s\n", o.domain, client.failure().c_str());
+  const auto join_start = Clock::now();
+  if (!joining.join(o.name, role, std::chrono::milliseconds(static_cast<long>(std::min(o.join_timeout, o.timeout) * 1000)))) {
+    std::fprintf(stderr, "velos-client: cannot join on domain %u: %s (%d attempt%s)\n", o.domain, joining.failure().c_str(),
+                 joining.attempts(), joining.attempts() == 1 ? "" : "s");
     return app::kExitFailure;
   }
-  std::fprintf(stderr, "velos-client: joined as participant %u (%s)%s\n", client.participant_id(), o.role.c_str(),
-               client.avatar() >= 0 ? (", avatar agent " + std::to_string(client.avatar())).c_str() : "");
+  client::SessionClient& client = joining.client();
+  const double join_s = std::chrono::duration<double>(Clock::now() - join_start).count();
+  std::fprintf(stderr, "velos-client: joined as participant %u (%s)%s%s\n", client.participant_id(), o.role.c_str(),
+               client.avatar() >= 0 ? (", avatar agent " + std::to_string(client.avatar())).c_str() : "",
+               joining.attempts() > 1 ? (", at attempt " + std::to_string(joining.attempts())).c_str() : "");
 
   int status = app::kExitOk;
   std::string message;
@@ -149,6 +156,8 @@ int run(Options o) {
   j["role"] = o.role;
   j["domain"] = o.domain;
   j["participant"] = participant_id;
+  j["join_s"] = join_s;
+  j["join_attempts"] = joining.attempts();
   j["frames"] = client.view().frames_received();
   j["frames_missed"] = client.view().frames().missed();
   j["events"] = client.view().events_received();

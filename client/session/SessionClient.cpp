@@ -25,11 +25,15 @@ void SessionClient::watch(const Event& e) {
   if (!mine) return;
   ++rejections_;
   last_rejection_ = e.subject() + ": " + e.detail();
-  if (id == 0) failure_ = "the server rejected the join: " + e.detail();
+  if (id == 0) {
+    failure_ = "the server rejected the join: " + e.detail();
+    rejected_join_ = true;
+  }
 }
 
 bool SessionClient::join(const std::string& name, Role role, std::chrono::milliseconds timeout) {
   failure_.clear();
+  rejected_join_ = false;
   joining_or_joined_ = true;
   if (!inputs_.join(name, role)) {
     failure_ = "cannot write the join";

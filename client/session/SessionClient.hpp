@@ -54,6 +54,8 @@ class SessionClient {
   [[nodiscard]] bool joined() const { return inputs_.participant_id() != 0; }
   /// Why the last join failed.
   [[nodiscard]] const std::string& failure() const { return failure_; }
+  /// Whether the server refused the last join (rather than not answering it in time).
+  [[nodiscard]] bool rejected_join() const { return rejected_join_; }
   /// Rejections of this participant's inputs seen so far.
   [[nodiscard]] std::uint64_t rejections() const { return rejections_; }
   [[nodiscard]] const std::string& last_rejection() const { return last_rejection_; }
@@ -67,6 +69,7 @@ class SessionClient {
   SessionInputs inputs_;
   bool joining_or_joined_{false};  // after leave(), the session's list may still name this client for a while
   std::string failure_;
+  bool rejected_join_{false};
   std::uint64_t rejections_{0};
   std::string last_rejection_;
 };

@@ -5,7 +5,9 @@
 #include <thread>
 #include <fstream>
 #include <limits>
+#include <optional>
 
+#include "client/session/JoiningClient.hpp"
 #include "client/session/SessionClient.hpp"
 #include "idl/transport/AgentCodes.hpp"
 #include "tests/support/DomainIds.hpp"
@@ -260,5 +262,44 @@ TEST(SessionClients, SeaStateChangesAreHeldToTheirOwnRate) {
   ASSERT_TRUE(poll_until(boss, [&] { return boss.view().session() && std::abs(boss.view().session()->heading() - 0.5) < 1e-9; }, 10s));
   EXPECT_EQ(boss.rejections(), before);
   ASSERT_TRUE(boss.control(ControlKind::CONTROL_STOP));
+  EXPECT_EQ(server.wait(20s).exit_code, 0);
+}
+
+// A join that finds no session in its first window starts again on a fresh participant (the cure
+// for a participant whose discovery never completes under load, docs/sessions.md), and gets in
+// once a server is there: here the server starts only after the first window has passed.
+TEST(JoiningClients, AJoinThatFindsNoSessionTriesAgainOnAFreshParticipant) {
+  const auto dir = velos::test::fresh_dir("join-retry");
+  const auto domain = velos::test::domain::kJoinRetry;
+  client::JoiningClient pax(on(domain, "late"), {});
+  std::optional<Process> server;
+  std::thread starter([&] {
+    std::this_thread::sleep_for(1500ms);
+    server.emplace(std::vector<std::string>{VELOS_SERVER, kScene, "--domain", std::to_string(domain), "--wait-start"}, dir);
+  });
+  const bool joined = pax.join("late", Role::ROLE_PASSENGER, 30s, 1s);
+  starter.join();
+  ASSERT_TRUE(joined) << pax.failure();
+  EXPECT_GE(pax.attempts(), 2);
+  EXPECT_GE(pax.client().avatar(), 0);
+  // The session lists it once: the abandoned participants never joined.
+  ASSERT_TRUE(poll_until(pax.client(), [&] { return pax.client().view().session().has_value(); }, 5s));
+  EXPECT_EQ(pax.client().view().session()->participants().size(), 1u);
+  server->terminate();
+  EXPECT_EQ(server->wait(20s).exit_code, 0);
+}
+
+// A join the server refuses is not tried again: another participant would be refused too.
+TEST(JoiningClients, ARefusedJoinIsNotTriedAgain) {
+  const auto dir = velos::test::fresh_dir("join-refused");
+  const auto domain = velos::test::domain::kJoinRejected;
+  Process server({VELOS_SERVER, kScene, "--domain", std::to_string(domain), "--wait-start"}, dir);
+  client::JoiningClient pax(on(domain, "long"), {});
+  ASSERT_TRUE(poll_until(pax.client(), [&] { return pax.client().view().servers() > 0; }, 20s));
+  // 5 s: the server answers a join it has discovered well within that (a retry would show).
+  EXPECT_FALSE(pax.join(std::string(200, 'n'), Role::ROLE_PASSENGER, 30s, 5s));
+  EXPECT_EQ(pax.attempts(), 1);
+  EXPECT_NE(pax.failure().find("rejected the join"), std::string::npos) << pax.failure();
+  server.terminate();
   EXPECT_EQ(server.wait(20s).exit_code, 0);
 }

@@ -39,6 +39,9 @@ inline constexpr std::uint32_t kFloodOthers = 132;
 inline constexpr std::uint32_t kResume = 133;
 inline constexpr std::uint32_t kResumeRefused = 134;
 inline constexpr std::uint32_t kSeaRate = 135;
+inline constexpr std::uint32_t kJoinRetry = 136;
+inline constexpr std::uint32_t kJoinRejected = 137;
+inline constexpr std::uint32_t kSoak = 138;
 inline constexpr std::uint32_t kGatewayBench = 191;
 // The browser tests (tests/web/) take theirs from 150..189.
 inline constexpr std::uint32_t kSessionBench = 190;
