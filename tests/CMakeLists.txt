@@ -92,6 +92,19 @@ velos_warnings(velos-session-bench)
 add_test(NAME integration.session_bench.runs COMMAND velos-session-bench --quick)
 set_tests_properties(integration.session_bench.runs PROPERTIES LABELS integration TIMEOUT 120)
 
+# velos-soak: a session soaked with joins and leaves, a silent subscriber and a flooding client,
+# against the same session undisturbed; figures in docs/soak.md. The whole soak (10 min) is run by
+# hand (build/tests/velos-soak); CI runs the short variant, whose correctness checks (every join
+# gets in, the recording holds every accepted input) fail it, its rate and memory only printed.
+add_executable(velos-soak bench/BenchSoak.cpp bench/SoakAudit.cpp)
+target_link_libraries(velos-soak PRIVATE velos_server velos_client velos_test_support CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(velos-soak PRIVATE VELOS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VELOS_SERVER="$<TARGET_FILE:velos-server>" VELOS_CLIENT="$<TARGET_FILE:velos-client>")
+add_dependencies(velos-soak velos-server velos-client)
+velos_warnings(velos-soak)
+add_test(NAME integration.soak.quick COMMAND velos-soak --quick)
+set_tests_properties(integration.soak.quick PROPERTIES LABELS integration TIMEOUT 240 RUN_SERIAL TRUE)
+
 # The renderer through a real OSMesa context: pixels, golden images (tests/data/render/golden).
 velos_test(test_render integration SOURCES integration/render/TestRenderPixels.cpp integration/render/TestGoldenImages.cpp
   LIBS velos_render)

@@ -59,6 +59,10 @@ ship_motion:
 
 cases:
   still: {}
+  # For velos-soak (docs/soak.md): an hour, so that the soak's own clock ends the session. Door D3
+  # stays closed, so group A waits at it and the session does not finish by everyone arriving.
+  soak:
+    simulation: {duration: 3600}
   # For "and in head seas?": a designer changes the sea state or the heading while it runs.
   beam-sea:
     ship_motion: {source: rao, rao: ../rao/generic-roro.csv, spectrum: jonswap, hs: 4.0, tp: 11.0, heading_deg: 90,
