@@ -3,17 +3,26 @@
 # RelWithDebInfo at -O1) in build-asan/, then run; exits non-zero on any failure or sanitizer
 # finding. Arguments are passed to ctest (e.g. -R unit.SessionHost). The browser tests (label web)
 # are left out: they drive Chromium against the gateway and need minutes each even unsanitised.
-# See docs/fuzzing.md.
+# --ci builds and runs only what CI has time for: every unit test, and the session tests
+# (server and clients in their own processes, secure sessions, resume). See docs/fuzzing.md.
 set -euo pipefail
 if [ "${1:-}" = "--help" ] || [ "${1:-}" = "-h" ]; then
   cat <<'USAGE'
-usage: tools/sanitize.sh [CTEST ARGS...]
+usage: tools/sanitize.sh [--ci] [CTEST ARGS...]
   Configures and builds build-asan/ (gcc, -fsanitize=address,undefined, RelWithDebInfo -O1,
   ninja, ccache) and runs `ctest -L 'unit|integration' -LE web` there with sanitizer options set.
+  --ci: builds only the unit tests' programs and the session tests' (test_sessions, test_security,
+  test_resume, with velos-server, velos-client and velos-sim), and runs those tests: what
+  tools/test.sh runs in CI after the normal suite.
   Environment: VELOS_JOBS (default 2) build and test jobs; VELOS_ASAN_BUILD_DIR (default
   build-asan); ASAN_OPTIONS, LSAN_OPTIONS, UBSAN_OPTIONS replace the defaults (see the script).
 USAGE
   exit 0
+fi
+ci=0
+if [ "${1:-}" = "--ci" ]; then
+  ci=1
+  shift
 fi
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${VELOS_ASAN_BUILD_DIR:-$root/build-asan}"
@@ -24,7 +33,15 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_COMPILER=g++ -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DVELOS_SANITIZE=address,undefined
 fi
-cmake --build "$build" -j "$jobs"
+# CI's share: the programs of every unit test, and of the tests of live sessions.
+ci_targets=(test_common test_ship test_nav test_demographics test_idl test_server test_client test_client_script
+            test_fuzz_regressions test_timeline test_gateway_unit test_sessions test_security test_resume)
+ci_tests='^(unit\..*|integration\.(MultiUserSession|SessionClients|JoiningClients|SecureSession|ResumeSession)\..*)$'
+if [ "$ci" = 1 ]; then
+  cmake --build "$build" -j "$jobs" --target "${ci_targets[@]}"
+else
+  cmake --build "$build" -j "$jobs"
+fi
 
 # new_delete_type_mismatch: Fast DDS 2.9 deletes some of its objects with the wrong size (inside
 # libfastrtps, not ours). Leaks are checked at every program's exit, except Mesa's: libOSMesa keeps
@@ -34,4 +51,8 @@ printf 'leak:libOSMesa.so\n' >"$build/lsan.supp"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$build/lsan.supp}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 cd "$build"
-ctest -L 'unit|integration' -LE web -j "$jobs" --output-on-failure "$@"
+if [ "$ci" = 1 ]; then
+  ctest -R "$ci_tests" -j "$jobs" --timeout 600 --output-on-failure "$@"
+else
+  ctest -L 'unit|integration' -LE web -j "$jobs" --output-on-failure "$@"
+fi

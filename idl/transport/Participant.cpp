@@ -78,19 +78,22 @@ fdds::DomainParticipantQos host_only_qos(const ParticipantOptions& o) {
     // The default 512 KiB segment is small for the frames of a large crowd.
     shm->segment_size(16u * 1024u * 1024u);
     qos.transport().user_transports.push_back(shm);
-  } else {
-    auto udp = std::make_shared<rtps::UDPv4TransportDescriptor>();
-    udp->interfaceWhiteList = {"127.0.0.1"};
-    qos.transport().user_transports.push_back(o.wrap_udp ? o.wrap_udp(udp) : udp);
-    eprosima::fastrtps::rtps::Locator_t peer;
-    peer.kind = LOCATOR_KIND_UDPv4;
-    eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, 127, 0, 0, 1);
-    qos.wire_protocol().builtin.initialPeersList.push_back(peer);
-    eprosima::fastrtps::rtps::Locator_t meta = peer;
-    qos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(meta);
-    eprosima::fastrtps::rtps::Locator_t user = peer;
-    qos.wire_protocol().default_unicast_locator_list.push_back(user);
   }
+  auto udp = std::make_shared<rtps::UDPv4TransportDescriptor>();
+  udp->interfaceWhiteList = {"127.0.0.1"};
+  // Initial peers without a port are the ports of participant ids 0..maxInitialPeersRange.
+  udp->maxInitialPeersRange = o.announce_to_every_participant ? kEveryParticipant : 4;
+  qos.transport().user_transports.push_back(o.wrap_udp ? o.wrap_udp(udp) : udp);
+  eprosima::fastrtps::rtps::Locator_t peer;
+  peer.kind = LOCATOR_KIND_UDPv4;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, 127, 0, 0, 1);
+  // Discovery over UDP on 127.0.0.1 alone: naming the unicast locator keeps Fast DDS from adding
+  // its default multicast ones (shared memory's too).
+  qos.wire_protocol().builtin.initialPeersList.push_back(peer);
+  qos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(peer);
+  // Data: over udp-localhost, on 127.0.0.1; with shared memory, the defaults of both transports,
+  // and Fast DDS sends to a peer on this host over shared memory.
+  if (o.transport == Transport::Localhost) qos.wire_protocol().default_unicast_locator_list.push_back(peer);
   return qos;
 }
 

@@ -32,8 +32,11 @@ namespace velos::transport {
 
 /// Both transports keep all traffic on this machine.
 enum class Transport {
-  SharedMemory,  ///< shared memory only: no sockets at all (the default, and what tests use)
-  Localhost,     ///< UDPv4 on 127.0.0.1 only, no multicast
+  /// Data over shared memory, discovery over UDPv4 on 127.0.0.1 (the default, and what tests use).
+  /// Shared-memory discovery is not used: under many clients joining and leaving at once, Fast DDS
+  /// 2.9's sometimes never completed (docs/soak.md).
+  SharedMemory,
+  Localhost,  ///< UDPv4 on 127.0.0.1 only, no multicast
 };
 
 /// "shm" or "udp-localhost"; false if neither.
@@ -66,6 +69,9 @@ struct SecurityFiles {
 using TransportWrapper = std::function<std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface>(
     std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface>)>;
 
+/// How many participants of one domain on one host a server announces itself to (their ids 0..63).
+inline constexpr std::uint32_t kEveryParticipant = 64;
+
 struct ParticipantOptions {
   std::uint32_t domain{0};  ///< DDS domain id, 0..232; sessions on one host use distinct ids
   Transport transport{Transport::SharedMemory};
@@ -86,6 +92,11 @@ struct ParticipantOptions {
   /// may publish only what its permissions grant, and everything is encrypted. The participant's
   /// announced name is then "velos", whatever `name` says: announcements travel in clear.
   std::optional<SecurityFiles> security;
+  /// A session's server: it announces itself to the first kEveryParticipant participant ids of the
+  /// domain on this host, not Fast DDS's first 5, so that it is found whatever id it got (a gateway
+  /// or clients started before it take the low ones). Clients keep 5: they need only the server,
+  /// and each one they announce to answers (docs/soak.md). Ignored with a Discovery Server.
+  bool announce_to_every_participant{false};
   /// Tests only: applied to the UDPv4 descriptor (udp-localhost or a Discovery Server).
   TransportWrapper wrap_udp;
 };

@@ -71,11 +71,15 @@ double ms_between(std::uint64_t from_ns, std::uint64_t to_ns) {
   return static_cast<double>(static_cast<std::int64_t>(to_ns - from_ns)) / 1e6;
 }
 
-/// Shared memory only (ROS_DISCOVERY_SERVER, if set, still applies: see ParticipantOptions).
+/// Every process of a run on one transport (--transport; ROS_DISCOVERY_SERVER, if set, still
+/// applies: see ParticipantOptions).
+transport::Transport g_transport = transport::Transport::SharedMemory;
+std::string g_transport_name = "shm";
+
 transport::ParticipantOptions participant_options(std::uint32_t domain, const char* name) {
   transport::ParticipantOptions p;
   p.domain = domain;
-  p.transport = transport::Transport::SharedMemory;
+  p.transport = g_transport;
   p.name = name;
   return p;
 }
@@ -361,7 +365,7 @@ json run(const RunSpec& spec, const Options& o, const fs::path& self, const fs::
     ready.push_back((dir / (spec.name + "-sub" + std::to_string(i) + ".ready")).string());
     fs::remove(ready.back());
     std::vector<std::string> argv{self.string(), "--subscriber", "--domain", domain, "--timeout",
-                                  std::to_string(life), "--ready-file", ready.back()};
+                                  std::to_string(life), "--ready-file", ready.back(), "--transport", g_transport_name};
     if (kind == Kind::Recorder || kind == Kind::SlowRecorder || kind == Kind::Stalled) {
       argv.emplace_back("--reliable");
       ++recorders;
@@ -378,7 +382,7 @@ json run(const RunSpec& spec, const Options& o, const fs::path& self, const fs::
     }
     subs.push_back(std::make_unique<test::Process>(argv, dir));
   }
-  std::vector<std::string> argv{self.string(), "--publisher", "--domain", domain,
+  std::vector<std::string> argv{self.string(), "--publisher", "--domain", domain, "--transport", g_transport_name,
                                 "--agents", std::to_string(spec.agents), "--rate", std::to_string(spec.rate),
                                 "--seconds", std::to_string(spec.seconds), "--threads", std::to_string(o.threads),
                                 "--expect-frames", std::to_string(frames),
@@ -569,7 +573,7 @@ int run_all(const Options& o) {
 
 int main(int argc, char** argv) {
   CLI::App app{"velos-session-bench: frame latency, step time under a slow subscriber and a reliable recorder, "
-               "between processes over shared memory"};
+               "between processes over shared memory (or --transport udp-localhost)"};
   Options o;
   app.add_flag("--quick", o.quick, "A short run (about 2 s each): checks that everything works, no figures");
   app.add_option("--domain", o.domain, "DDS domain id of every run (they run one after the other)")
@@ -593,6 +597,8 @@ int main(int argc, char** argv) {
                  "recorder-fast, slow-recorder and stalled)")
       ->check(CLI::IsMember({"latency", "slow", "recorder", "recorder-fast", "slow-recorder", "stalled"}));
   app.add_flag("--extras", extras, "Also the diagnostic runs of recorders that fall behind");
+  app.add_option("--transport", g_transport_name, "shm (default) or udp-localhost, for every process of every run")
+      ->check(CLI::IsMember({"shm", "udp-localhost"}));
 
   // Hidden: the processes of a run.
   bool subscriber = false, publisher = false;
@@ -615,6 +621,7 @@ int main(int argc, char** argv) {
   app.add_flag("--reliable", reliable)->group("");
 
   return app::cli_main(app, argc, argv, [&] {
+    transport::parse_transport(g_transport_name, g_transport);
     if (subscriber) {
       so.domain = o.domain;
       so.reliable = reliable;
