@@ -11,7 +11,7 @@ velos_warnings(velos_session)
 # velos_server: the session on DDS: what it reads, what it publishes, the live loop, the replay.
 add_library(velos_server STATIC)
 target_sources(velos_server PRIVATE
-  dds/InputIntake.cpp dds/SessionPublisher.cpp dds/WireConvert.cpp
+  dds/InputIntake.cpp dds/OverRateNotices.cpp dds/SessionPublisher.cpp dds/WireConvert.cpp
   session/LiveSession.cpp session/Replay.cpp security/Roster.cpp)
 target_include_directories(velos_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(velos_server PUBLIC velos_session velos_dds PRIVATE OpenSSL::Crypto)

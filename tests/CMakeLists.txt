@@ -40,6 +40,7 @@ include(unit/nav/tests.cmake OPTIONAL)
 include(unit/demographics/tests.cmake OPTIONAL)
 velos_test(test_idl unit SOURCES unit/idl/TestWireTypes.cpp LIBS velos_idl)
 velos_test(test_server unit SOURCES unit/server/TestWireConvert.cpp unit/server/TestSessionHost.cpp unit/server/TestRecordingDamage.cpp
+  unit/server/TestOverRateNotices.cpp
   LIBS velos_server)
 velos_test(test_client unit SOURCES unit/client/TestSessionView.cpp unit/client/TestFrameAssembler.cpp unit/client/TestJoinWindows.cpp
   LIBS velos_client)
@@ -54,9 +55,12 @@ velos_test(test_integration integration TIMEOUT 240
   LIBS velos_common nlohmann_json::nlohmann_json)
 add_dependencies(test_integration velos-sim velos-server velos-client velos-motion)
 velos_test(test_sessions integration TIMEOUT 240
-  SOURCES integration/TestMultiUserSession.cpp integration/TestSessionClients.cpp
+  SOURCES integration/TestMultiUserSession.cpp
   LIBS velos_client SQLite::SQLite3 nlohmann_json::nlohmann_json)
 add_dependencies(test_sessions velos-server velos-client velos-sim)
+# Apart from test_sessions so that the sanitizer build in CI has it without velos-sim's cost.
+velos_test(test_session_clients integration TIMEOUT 240 SOURCES integration/TestSessionClients.cpp LIBS velos_client)
+add_dependencies(test_session_clients velos-server)
 velos_test(test_discovery integration TIMEOUT 120 SOURCES integration/TestDiscoveryServer.cpp LIBS velos_dds)
 add_dependencies(test_discovery velos-server velos-client)
 velos_test(test_security integration TIMEOUT 180 SOURCES integration/TestSecureSession.cpp LIBS velos_client velos_server)

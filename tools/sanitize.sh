@@ -3,17 +3,19 @@
 # RelWithDebInfo at -O1) in build-asan/, then run; exits non-zero on any failure or sanitizer
 # finding. Arguments are passed to ctest (e.g. -R unit.SessionHost). The browser tests (label web)
 # are left out: they drive Chromium against the gateway and need minutes each even unsanitised.
-# --ci builds and runs only what CI has time for: every unit test, and the session tests
-# (server and clients in their own processes, secure sessions, resume). See docs/fuzzing.md.
+# --ci builds and runs only what CI has time for: the unit tests of the core, the readers, the
+# server and the client, and the tests of live sessions with the server in its own process
+# (clients' inputs good and bad, secure sessions, resume). See docs/fuzzing.md.
 set -euo pipefail
 if [ "${1:-}" = "--help" ] || [ "${1:-}" = "-h" ]; then
   cat <<'USAGE'
 usage: tools/sanitize.sh [--ci] [CTEST ARGS...]
   Configures and builds build-asan/ (gcc, -fsanitize=address,undefined, RelWithDebInfo -O1,
   ninja, ccache) and runs `ctest -L 'unit|integration' -LE web` there with sanitizer options set.
-  --ci: builds only the unit tests' programs and the session tests' (test_sessions, test_security,
-  test_resume, with velos-server, velos-client and velos-sim), and runs those tests: what
-  tools/test.sh runs in CI after the normal suite.
+  --ci: builds only the unit tests of the core, readers, server and client, and the session
+  tests test_session_clients, test_security and test_resume (with velos-server), and runs
+  them: what tools/test.sh runs after the normal suite. Not in it: the gateway, renderer,
+  capture, velos-sim and the multi-process session test (their build would not fit in CI).
   Environment: VELOS_JOBS (default 2) build and test jobs; VELOS_ASAN_BUILD_DIR (default
   build-asan); ASAN_OPTIONS, LSAN_OPTIONS, UBSAN_OPTIONS replace the defaults (see the script).
 USAGE
@@ -35,8 +37,8 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
 fi
 # CI's share: the programs of every unit test, and of the tests of live sessions.
 ci_targets=(test_common test_ship test_nav test_demographics test_idl test_server test_client test_client_script
-            test_fuzz_regressions test_timeline test_gateway_unit test_sessions test_security test_resume)
-ci_tests='^(unit\..*|integration\.(MultiUserSession|SessionClients|JoiningClients|SecureSession|ResumeSession)\..*)$'
+            test_fuzz_regressions test_session_clients test_security test_resume)
+ci_tests='^(unit\.(.*)|integration\.(SessionClients|JoiningClients|SecureSession|ResumeSession)\..*)$'
 if [ "$ci" = 1 ]; then
   cmake --build "$build" -j "$jobs" --target "${ci_targets[@]}"
 else

@@ -1,6 +1,7 @@
 #include "client/session/SessionClient.hpp"
 
 #include "idl/transport/Names.hpp"
+#include "idl/transport/RefusedNotice.hpp"
 #include "idl/transport/Topics.hpp"
 
 namespace velos::client {
@@ -24,6 +25,7 @@ void SessionClient::watch(const Event& e) {
   const bool mine = (id != 0 && e.participant() == id) || e.client() == inputs_.key();
   if (!mine) return;
   ++rejections_;
+  refused_inputs_ += transport::refused_count(e.detail());
   last_rejection_ = e.subject() + ": " + e.detail();
   if (id == 0) {
     failure_ = "the server rejected the join: " + e.detail();

@@ -56,8 +56,11 @@ class SessionClient {
   [[nodiscard]] const std::string& failure() const { return failure_; }
   /// Whether the server refused the last join (rather than not answering it in time).
   [[nodiscard]] bool rejected_join() const { return rejected_join_; }
-  /// Rejections of this participant's inputs seen so far.
+  /// Rejections of this participant's inputs seen so far ...
   [[nodiscard]] std::uint64_t rejections() const { return rejections_; }
+  /// ... and the inputs they stand for: the server tells of inputs over the rate in one
+  /// rejection a second ("...: N refused since the last notice").
+  [[nodiscard]] std::uint64_t refused_inputs() const { return refused_inputs_; }
   [[nodiscard]] const std::string& last_rejection() const { return last_rejection_; }
 
  private:
@@ -71,6 +74,7 @@ class SessionClient {
   std::string failure_;
   bool rejected_join_{false};
   std::uint64_t rejections_{0};
+  std::uint64_t refused_inputs_{0};
   std::string last_rejection_;
 };
 

@@ -82,7 +82,7 @@ fdds::DomainParticipantQos host_only_qos(const ParticipantOptions& o) {
   auto udp = std::make_shared<rtps::UDPv4TransportDescriptor>();
   udp->interfaceWhiteList = {"127.0.0.1"};
   // Initial peers without a port are the ports of participant ids 0..maxInitialPeersRange.
-  udp->maxInitialPeersRange = o.announce_to_every_participant ? kEveryParticipant : 4;
+  udp->maxInitialPeersRange = o.session_server ? kEveryParticipant : 4;
   qos.transport().user_transports.push_back(o.wrap_udp ? o.wrap_udp(udp) : udp);
   eprosima::fastrtps::rtps::Locator_t peer;
   peer.kind = LOCATOR_KIND_UDPv4;
@@ -179,10 +179,10 @@ fdds::DomainParticipantQos discovery_qos(const ParticipantOptions& o) {
 
 fdds::DomainParticipantQos participant_qos(const ParticipantOptions& o) {
   fdds::DomainParticipantQos qos = discovery_qos(o);
-  // A participant that stops announcing itself (a killed server) is forgotten after 3 s, not the
-  // default 20: until then its peers keep sending to it, and a resumed server waits behind it.
+  // A server that stops announcing itself (killed) is forgotten after 3 s, not the default 20:
+  // until then its peers keep sending to it, and a resumed server waits behind it.
   auto& discovery = qos.wire_protocol().builtin.discovery_config;
-  discovery.leaseDuration = eprosima::fastrtps::Duration_t(3, 0);
+  discovery.leaseDuration = eprosima::fastrtps::Duration_t(o.session_server ? kServerLease : kClientLease, 0);
   discovery.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(1, 0);
   if (o.security) add_security(*o.security, qos);
   return qos;

@@ -71,6 +71,11 @@ using TransportWrapper = std::function<std::shared_ptr<eprosima::fastdds::rtps::
 
 /// How many participants of one domain on one host a server announces itself to (their ids 0..63).
 inline constexpr std::uint32_t kEveryParticipant = 64;
+/// After how long without a word from it a participant is forgotten by its peers (s). Short for a
+/// server; long for the rest, because each lease check is a chance for Fast DDS 2.9 to abort on
+/// a participant that left at that moment (docs/soak.md): fewer checks, fewer chances.
+inline constexpr int kServerLease = 3;
+inline constexpr int kClientLease = 30;
 
 struct ParticipantOptions {
   std::uint32_t domain{0};  ///< DDS domain id, 0..232; sessions on one host use distinct ids
@@ -92,11 +97,14 @@ struct ParticipantOptions {
   /// may publish only what its permissions grant, and everything is encrypted. The participant's
   /// announced name is then "velos", whatever `name` says: announcements travel in clear.
   std::optional<SecurityFiles> security;
-  /// A session's server: it announces itself to the first kEveryParticipant participant ids of the
-  /// domain on this host, not Fast DDS's first 5, so that it is found whatever id it got (a gateway
-  /// or clients started before it take the low ones). Clients keep 5: they need only the server,
-  /// and each one they announce to answers (docs/soak.md). Ignored with a Discovery Server.
-  bool announce_to_every_participant{false};
+  /// A session's server (velos-server). It announces itself to the first kEveryParticipant
+  /// participant ids of the domain on this host, not Fast DDS's first 5, so that it is found
+  /// whatever id it got (a gateway or clients started before it take the low ones); clients keep 5:
+  /// they need only the server, and each one they announce to answers. And it announces a lease of
+  /// kServerLease, so that its clients forget a killed server soon (a resumed one is not kept
+  /// waiting behind it), where every other participant announces kClientLease (docs/soak.md).
+  /// The lease's part also holds with a Discovery Server; the announcements' does not apply there.
+  bool session_server{false};
   /// Tests only: applied to the UDPv4 descriptor (udp-localhost or a Discovery Server).
   TransportWrapper wrap_udp;
 };

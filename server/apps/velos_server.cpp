@@ -54,7 +54,7 @@ transport::ParticipantOptions participant_options(const Options& o) {
   transport::ParticipantOptions po;
   po.domain = o.domain;
   po.name = "velos-server";
-  po.announce_to_every_participant = true;  // found by clients started before it
+  po.session_server = true;
   transport::parse_transport(o.transport, po.transport);
   po.discovery_server = o.discovery_server;
   po.partition = o.partition;

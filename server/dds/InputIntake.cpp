@@ -27,7 +27,8 @@ InputIntake::InputIntake(transport::Participant& p, IntakeOptions options)
       heartbeat_(p, transport::kHeartbeatTopic, transport::kHeartbeatQos),
       avatar_(p, transport::kAvatarTopic, transport::kInputReaderQos),
       crew_(p, transport::kCrewTopic, transport::kInputReaderQos),
-      control_(p, transport::kControlTopic, transport::kInputReaderQos) {}
+      control_(p, transport::kControlTopic, transport::kInputReaderQos),
+      notices_(options.max_rate) {}
 
 bool InputIntake::admit(std::uint32_t participant, Clock::time_point now) {
   return buckets_.try_emplace(participant, options_.max_rate, options_.burst, now).first->second.take(now);
@@ -105,8 +106,7 @@ void InputIntake::poll(Clock::time_point now, const std::vector<ParticipantInfo>
         }
         inputs.emplace_back(sample);
       } else {
-        rejected.push_back({who, "", topic_of(Input(sample)),
-                            "more than " + std::to_string(static_cast<int>(options_.max_rate)) + " inputs per s"});
+        notices_.refused(who, topic_of(Input(sample)), now, rejected);
       }
     }
   };
@@ -114,6 +114,7 @@ void InputIntake::poll(Clock::time_point now, const std::vector<ParticipantInfo>
   take_all(crew_, CrewAction{});
   take_all(control_, SessionControl{});
   take_all(leave_, Leave{});
+  notices_.due(now, rejected);
   std::stable_sort(inputs.begin() + static_cast<std::ptrdiff_t>(joins), inputs.end(), [](const Input& a, const Input& b) {
     const auto pa = sender_of(a), pb = sender_of(b);
     return pa != pb ? pa < pb : seq_of(a) < seq_of(b);

@@ -14,6 +14,8 @@
 
 #include "common/app/TokenBucket.hpp"
 #include "idl/transport/Participant.hpp"
+#include "server/dds/OverRateNotices.hpp"
+#include "server/dds/Rejection.hpp"
 #include "server/session/SessionHost.hpp"
 
 namespace velos::server {
@@ -30,11 +32,6 @@ struct IntakeOptions {
   /// Secure sessions: why a join may not go ahead, given the DDS participant that wrote it
   /// (server/security/Roster); empty if it may. It may rewrite the join (the name on the certificate).
   std::function<std::string(Join&, const eprosima::fastrtps::rtps::GuidPrefix_t&)> admit_join;
-};
-
-struct Rejection {
-  std::uint32_t participant;
-  std::string client, topic, why;
 };
 
 class InputIntake {
@@ -57,6 +54,8 @@ class InputIntake {
   void restore_joined_from(const std::map<std::string, std::array<std::uint8_t, 12>>& joined);
   /// The inputs a resumed server applied again: their senders' inputs up to these are not taken twice.
   void restore_applied(const std::vector<Input>& applied);
+  /// The refusals for rate not yet told (OverRateNotices), at the session's end.
+  void flush_notices(std::vector<Rejection>& rejected) { notices_.flush(rejected); }
   /// Blocks up to `timeout` for an input to arrive (a paused server waits here).
   void wait(std::chrono::milliseconds timeout);
 
@@ -77,6 +76,7 @@ class InputIntake {
   transport::Reader<CrewActionPubSubType> crew_;
   transport::Reader<SessionControlPubSubType> control_;
   std::map<std::uint32_t, app::TokenBucket> buckets_;
+  OverRateNotices notices_;
   std::optional<app::TokenBucket> sea_bucket_;
   std::map<std::uint32_t, Clock::time_point> last_heard_;
   // (participant, input type) -> the newest seq a resumed server applied again from the recording

@@ -79,6 +79,7 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
 
   std::vector<Input> inputs;
   std::vector<Rejection> rejected;
+  std::uint64_t applied = 0;  // inputs taken in, recorded and applied (the soak checks the recording holds them)
   // The (run, tick) the last input was applied at: a frame recorded there would show it, and a
   // recorded frame must be the state before its tick's inputs.
   std::pair<std::uint32_t, std::uint64_t> applied_at{~0u, ~0ull};
@@ -92,6 +93,7 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
     intake.poll(now, host.participants(), inputs, rejected);
     for (const auto& r : rejected) host.reject(r.participant, r.client, r.topic, r.why);
     for (const auto& in : inputs) {
+      ++applied;
       recording([&] { rec->input(host.resets(), host.sim().tick(), in); });
       host.apply(in);
       applied_at = {host.resets(), host.sim().tick()};
@@ -141,6 +143,9 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
     const bool before_inputs = applied_at != std::pair{host.resets(), host.sim().tick()};
     publish_frame(before_inputs && host.sim().tick() % o.publish_every != 0);
   }
+  std::vector<Rejection> untold;
+  intake.flush_notices(untold);
+  for (const auto& r : untold) host.reject(r.participant, r.client, r.topic, r.why);
   flush_events();
   // The recorders get the last frames before they hear that the session is over.
   pub.flush_frames(std::chrono::seconds(2));
@@ -158,6 +163,8 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
                static_cast<unsigned long long>(host.sim().tick()), host.sim().time(), host.sim().crowd().arrived_count(),
                host.sim().crowd().size() - host.sim().avatar_count(), static_cast<unsigned long long>(st.frames),
                st.failed_writes ? ", some writes failed (dropped)" : "");
+  std::fprintf(stderr, "velos-server: %llu inputs applied%s\n", static_cast<unsigned long long>(applied),
+               rec ? " and recorded" : "");
   if (st.reliable_skipped > 0)
     std::fprintf(stderr, "velos-server: %llu ticks were not sent to a recorder that had fallen behind\n",
                  static_cast<unsigned long long>(st.reliable_skipped));

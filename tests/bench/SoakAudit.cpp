@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <variant>
 
+#include "idl/transport/RefusedNotice.hpp"
 #include "idl/transport/Topics.hpp"
 #include "server/recorder/SessionRecording.hpp"
 
@@ -19,6 +20,7 @@ RecordingAudit audit_recording(const std::filesystem::path& file) {
       continue;
     }
     if (!r.input) continue;
+    ++a.applied;
     if (const auto* j = std::get_if<Join>(&*r.input)) ++a.joins[j->name()];
     if (const auto* l = std::get_if<Leave>(&*r.input)) a.left.insert(l->participant());
     if (const auto* m = std::get_if<AvatarInput>(&*r.input)) a.avatar_seqs[m->participant()].push_back(m->seq());
@@ -26,7 +28,8 @@ RecordingAudit audit_recording(const std::filesystem::path& file) {
   const auto events = reader.events();
   a.events = events.size();
   for (const auto& e : events)
-    if (e.kind() == EventKind::EVENT_REJECTED && e.subject() == transport::kAvatarTopic) ++a.avatar_rejections[e.participant()];
+    if (e.kind() == EventKind::EVENT_REJECTED && e.subject() == transport::kAvatarTopic)
+      a.avatar_rejections[e.participant()] += transport::refused_count(e.detail());
   a.damage = reader.damage();
   return a;
 }

@@ -14,11 +14,12 @@ namespace velos::soak {
 struct RecordingAudit {
   std::string damage;                                ///< SessionReader::damage() after every read
   std::size_t inputs{0}, events{0};                  ///< rows of the inputs and events tables
+  std::size_t applied{0};                            ///< of the inputs, those that are inputs (not timeouts)
   std::map<std::string, std::uint32_t> joins;        ///< joins by name, with how many
   std::set<std::uint32_t> left;                      ///< participants with a recorded leave
   std::set<std::uint32_t> timed_out;                 ///< participants the server timed out
   std::map<std::uint32_t, std::vector<std::uint64_t>> avatar_seqs;  ///< AvatarInput seqs by participant, as recorded
-  std::map<std::uint32_t, std::uint64_t> avatar_rejections;        ///< rejections of avatar inputs by participant
+  std::map<std::uint32_t, std::uint64_t> avatar_rejections;        ///< avatar inputs refused, by participant (a notice counts its N)
 };
 
 RecordingAudit audit_recording(const std::filesystem::path& file);

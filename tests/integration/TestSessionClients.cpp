@@ -163,7 +163,8 @@ TEST(SessionClients, BadInputsAreRejectedWithReasons) {
 }
 
 // A client that floods the server is held to its rate (60 inputs/s, 120 at once): the excess is
-// rejected with the reason, the rest applied, and the session goes on for everyone.
+// rejected with the reason (in a notice a second, with the count), the rest applied, and the
+// session goes on for everyone.
 TEST(SessionClients, FloodIsHeldToTheRate) {
   const auto dir = velos::test::fresh_dir("flood");
   const auto domain = velos::test::domain::kFlood;
@@ -174,8 +175,10 @@ TEST(SessionClients, FloodIsHeldToTheRate) {
   ASSERT_TRUE(boss.join("boss", Role::ROLE_DESIGNER, 20s)) << boss.failure();
   // 250 at once (the client's own writer holds 1,024 unacknowledged inputs).
   for (int k = 0; k < 250; ++k) ASSERT_TRUE(pax.move(0.5, 0.0)) << k;
-  ASSERT_TRUE(poll_until(pax, [&] { return pax.rejections() >= 100; }, 10s)) << pax.rejections() << " rejections";
-  EXPECT_LE(pax.rejections(), 130u);  // the burst of 120 (and what the time they took refilled) got through
+  ASSERT_TRUE(poll_until(pax, [&] { return pax.refused_inputs() >= 100; }, 10s)) << pax.refused_inputs() << " refused";
+  EXPECT_LE(pax.refused_inputs(), 130u);  // the burst of 120 (and what the time they took refilled) got through
+  // Told in a rejection at once and one a second after it, not one per refused input.
+  EXPECT_LE(pax.rejections(), 3u);
   EXPECT_NE(pax.last_rejection().find("more than 60 inputs per s"), std::string::npos) << pax.last_rejection();
   const std::uint64_t tick = boss.view().frame() ? boss.view().frame()->tick : 0;
   EXPECT_TRUE(poll_until(boss, [&] { return boss.view().frame() && boss.view().frame()->tick > tick + 10; }, 10s));
