@@ -196,7 +196,7 @@ int main(int argc, char** argv) {
                  "Join a secure session (DDS Security) with this invitation folder of tools/velos-invite "
                  "(velos-invite add DIR NAME ROLE makes DIR/people/NAME; docs/security.md)")
       ->check(CLI::ExistingDirectory);
-  app.add_option("--transport", o.transport, "shm (shared memory) or udp-localhost")
+  app.add_option("--transport", o.transport, "shm (data over shared memory, discovery over UDP on 127.0.0.1; the default) or udp-localhost")
       ->check(CLI::IsMember({"shm", "udp-localhost"}));
   app.add_option("--partition", o.partition,
                  "A DDS partition for the session: sessions on one domain (or one Discovery Server) are kept apart by it");

@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
                "velos-gateway"};
   Options o;
   app.add_option("--domain", o.domain, "DDS domain id of the session (0..232)")->check(CLI::Range(0, 232));
-  app.add_option("--transport", o.transport, "shm (shared memory, default) or udp-localhost")
+  app.add_option("--transport", o.transport, "shm (data over shared memory, discovery over UDP on 127.0.0.1; the default) or udp-localhost")
       ->check(CLI::IsMember({"shm", "udp-localhost"}));
   auto* partition = app.add_option("--partition", o.partition, "The session's DDS partition, if it has one");
   app.add_option("--discovery-server", o.discovery_server, "Discover through a Fast DDS Discovery Server at HOST:PORT")

@@ -195,7 +195,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed, "Run seed (default: simulation.seed of the scene)")
       ->each([&](const std::string&) { o.seed_given = true; });
   app.add_option("--domain", o.domain, "DDS domain id (0..232); one per session on a host")->check(CLI::Range(0, 232));
-  app.add_option("--transport", o.transport, "shm (shared memory, default) or udp-localhost")
+  app.add_option("--transport", o.transport, "shm (data over shared memory, discovery over UDP on 127.0.0.1; the default) or udp-localhost")
       ->check(CLI::IsMember({"shm", "udp-localhost"}));
   app.add_option("--partition", o.partition,
                  "A DDS partition for the session: sessions on one domain (or one Discovery Server) are kept apart by it");

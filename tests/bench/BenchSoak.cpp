@@ -358,9 +358,12 @@ int run(const Options& o) {
   j["window_s"] = o.window_s;
   j["ticks_per_s"] = summary(rates);
   j["worst_deviation"] = worst;
+  ordered_json series = ordered_json::array();  // every 30 s: [s, MiB]
+  for (std::size_t k = 0; k < rss.size(); k += 30) series.push_back({std::round(rss[k].t), static_cast<double>(rss[k].kib) / 1024.0});
   j["server_rss_mib"] = {{"first_minute_max", static_cast<double>(rss_first_minute) / 1024.0},
                          {"after_first_minute_max", static_cast<double>(rss_after) / 1024.0},
-                         {"end", static_cast<double>(rss_end) / 1024.0}};
+                         {"end", static_cast<double>(rss_end) / 1024.0},
+                         {"every_30_s", series}};
   ordered_json by_attempts;
   for (std::size_t k = 1; k < attempts_hist.size(); ++k)
     if (attempts_hist[k] > 0) by_attempts[std::to_string(k)] = attempts_hist[k];
