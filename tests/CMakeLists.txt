@@ -60,7 +60,7 @@ velos_test(test_sessions integration TIMEOUT 240
 add_dependencies(test_sessions velos-server velos-client velos-sim)
 # Apart from test_sessions so that the sanitizer build in CI has it without velos-sim's cost.
 velos_test(test_session_clients integration TIMEOUT 240 SOURCES integration/TestSessionClients.cpp LIBS velos_client)
-add_dependencies(test_session_clients velos-server)
+add_dependencies(test_session_clients velos-server velos-client)
 velos_test(test_discovery integration TIMEOUT 120 SOURCES integration/TestDiscoveryServer.cpp LIBS velos_dds)
 add_dependencies(test_discovery velos-server velos-client)
 velos_test(test_security integration TIMEOUT 180 SOURCES integration/TestSecureSession.cpp LIBS velos_client velos_server)

@@ -49,7 +49,10 @@ fi
 # libfastrtps, not ours). Leaks are checked at every program's exit, except Mesa's: libOSMesa keeps
 # a few hundred bytes of per-thread state after its context is destroyed (docs/fuzzing.md).
 export ASAN_OPTIONS="${ASAN_OPTIONS:-new_delete_type_mismatch=0:detect_leaks=1}"
-printf 'leak:libOSMesa.so\n' >"$build/lsan.supp"
+# And libcrypto's: Fast DDS's PKI-DH leaks OpenSSL objects (CRYPTO_zalloc, BN_MONT_CTX_new,
+# ASN1_STRING_set) when it refuses a handshake (SecureSession.ForeignCertificateIsNotDiscovered,
+# when the refused side starts it). libcrypto has no frame pointers, so its stacks stop there.
+printf 'leak:libOSMesa.so\nleak:libcrypto.so\n' >"$build/lsan.supp"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$build/lsan.supp}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 cd "$build"
