@@ -22,11 +22,6 @@ JoiningClient::JoiningClient(transport::ParticipantOptions participant, ViewOpti
   renew();
 }
 
-JoiningClient::~JoiningClient() {
-  client_.reset();  // its readers and writers go before their participant
-  participant_.reset();
-}
-
 void JoiningClient::renew() {
   client_.reset();
   participant_.reset();

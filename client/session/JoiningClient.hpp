@@ -28,7 +28,6 @@ class JoiningClient {
   using Setup = std::function<void(SessionClient&)>;
 
   JoiningClient(transport::ParticipantOptions participant, ViewOptions view, Setup setup = {});
-  ~JoiningClient();
   JoiningClient(const JoiningClient&) = delete;
   JoiningClient& operator=(const JoiningClient&) = delete;
 
@@ -50,7 +49,7 @@ class JoiningClient {
   ViewOptions view_options_;
   Setup setup_;
   std::unique_ptr<transport::Participant> participant_;
-  std::unique_ptr<SessionClient> client_;
+  std::unique_ptr<SessionClient> client_;  // after participant_: its readers and writers go first
   int attempts_{0};
 };
 

@@ -32,6 +32,11 @@ fdds::DataWriterQos writer_qos(const TopicQos& t) {
   // (velos-session-bench: 240 of 240 ticks whole instead of about half).
   if (t.reliability == Reliability::Reliable)
     q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
+  if (t.preallocated) {
+    // Payloads of the type's bound, grown only for a sample larger than that.
+    q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+    q.resource_limits().allocated_samples = t.instances * t.depth;
+  }
   return q;
 }
 

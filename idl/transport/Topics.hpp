@@ -22,8 +22,10 @@ inline constexpr const char* kControlTopic = "velos/control";
 /// Agents per AgentFrame chunk: 2,000 x 28 B of CDR is 56 KB, under the 64 KB that best-effort
 /// samples must stay below with Fast DDS 2.9 (../shared/TOOLCHAIN.md). The IDL bounds it at 2,048.
 inline constexpr std::size_t kAgentsPerChunk = 2000;
-/// Events a late joiner can still read from the server's history.
-inline constexpr int kEventHistory = 10000;
+/// Events a late joiner can still read from the server's history (the recording holds them all).
+/// Held in memory taken when the session starts: a history that filled as the session went on
+/// made the server grow with every join until it was full (docs/soak.md).
+inline constexpr int kEventHistory = 256;
 /// Samples of the reliable frame topic buffered for a slow recorder (chunks, not ticks): 32 per chunk key.
 inline constexpr int kReliableFrameHistory = 2048;
 
@@ -39,6 +41,8 @@ struct TopicQos {
   bool keep_all;  ///< keep-all within `depth` samples per instance, else keep-last `depth`
   int depth;      ///< per instance
   int instances{1};  ///< keys held at once (chunks, clients); 1 for a topic without a key
+  /// The writer takes the memory of its whole history when it is made, not as samples come.
+  bool preallocated{false};
 };
 
 /// SessionInfo: a late joiner gets it at once.
@@ -50,7 +54,7 @@ inline constexpr TopicQos kStreamQos{Reliability::BestEffort, Durability::Volati
 inline constexpr TopicQos kRecorderQos{Reliability::Reliable, Durability::Volatile, true,
                                        kReliableFrameHistory / kMaxChunks, kMaxChunks};
 /// Events: every one, a late joiner included, within the bound.
-inline constexpr TopicQos kEventsQos{Reliability::Reliable, Durability::TransientLocal, false, kEventHistory};
+inline constexpr TopicQos kEventsQos{Reliability::Reliable, Durability::TransientLocal, false, kEventHistory, 1, true};
 /// Join: reliable and transient-local, so a join written before the server matched still arrives.
 /// The writer (one per client) keeps its one join; the server's reader keeps every client's.
 inline constexpr TopicQos kJoinWriterQos{Reliability::Reliable, Durability::TransientLocal, false, 1};
@@ -66,8 +70,10 @@ inline constexpr TopicQos kJoinReaderQos{Reliability::Reliable, Durability::Tran
 inline constexpr TopicQos kInputWriterQos{Reliability::Reliable, Durability::TransientLocal, false, 1024};
 inline constexpr TopicQos kInputReaderQos{Reliability::Reliable, Durability::TransientLocal, true, 128, 256};
 inline constexpr TopicQos kLeaveReaderQos{Reliability::Reliable, Durability::Volatile, true, 128, 256};
-/// Heartbeat: keyed by client; only the newest of each client matters.
-inline constexpr TopicQos kHeartbeatQos{Reliability::BestEffort, Durability::Volatile, false, 1, 1024};
+/// Heartbeat: keyed by client; only the newest of each client matters. Like the inputs, the
+/// reader holds 256 clients' instances at most (four times a full session), reusing a departed
+/// client's: the memory of a reader that kept one per client ever seen grew with every join.
+inline constexpr TopicQos kHeartbeatQos{Reliability::BestEffort, Durability::Volatile, false, 1, 256};
 
 eprosima::fastdds::dds::DataWriterQos writer_qos(const TopicQos& t);
 eprosima::fastdds::dds::DataReaderQos reader_qos(const TopicQos& t);

@@ -15,6 +15,11 @@ namespace velos::server {
 
 namespace {
 
+// The writer's page cache. The recording is appended to (every key grows with the tick), so an
+// insert touches the rightmost pages of each table only; SQLite's default of 2,000 KiB filled
+// over the first 100 s of a session and read as the server's memory growing (docs/soak.md).
+constexpr const char* kWriterPragmas = "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA cache_size=-256;";
+
 template <typename PubSub>
 std::vector<unsigned char> to_cdr(const typename PubSub::type& v) {
   PubSub type;
@@ -86,7 +91,7 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const std::map<s
   try {
     // WAL: a reader (sqlite3, a report) can open the file while the session still runs, and a
     // crash loses only what was not committed (commit() runs about once a second).
-    exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
+    exec(kWriterPragmas);
     exec("CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT);"
          "CREATE TABLE inputs(seq INTEGER PRIMARY KEY, run INTEGER, tick INTEGER, topic TEXT, participant INTEGER, summary TEXT, cdr BLOB);"
          "CREATE TABLE frames(run INTEGER, tick INTEGER, t REAL, agent INTEGER, deck INTEGER, x REAL, y REAL, vx REAL, vy REAL,"
@@ -124,7 +129,7 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, Append) : file_(
     throw std::runtime_error("cannot open the recording " + file_ + " to go on: " + msg);
   }
   try {
-    exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
+    exec(kWriterPragmas);
     exec("CREATE TABLE IF NOT EXISTS joined_from(client TEXT PRIMARY KEY, guid BLOB);");
     prepare_statements();
     sqlite3_stmt* last = nullptr;

@@ -224,7 +224,7 @@ class Flooder {
   }
   /// Stops sending, then reads for a while: the server's answers to the last inputs.
   void stop() {
-    stop_ = true;
+    if (stop_.exchange(true)) return;
     if (thread_.joinable()) thread_.join();
     const auto until = Clock::now() + 3s;
     while (Clock::now() < until) client_.wait_and_poll(50ms);
@@ -314,6 +314,9 @@ int run(const Options& o) {
   flood.stop();
   const auto seen = watcher->seen();
   watcher.reset();
+  // The memory checks judge the session; what the server takes while it shuts down (the last
+  // commits of the recording, its report) is printed apart.
+  const double ended_at = seconds_since(t0);
   server.terminate();
   const auto server_result = server.wait(60s);
   stop_sampling = true;
@@ -348,8 +351,18 @@ int run(const Options& o) {
   const auto rates = window_rates(seen, o.window_s, 2.0);
   double worst = 0.0;
   for (double r : rates) worst = std::max(worst, std::abs(r / undisturbed - 1.0));
-  long rss_first_minute = 0, rss_after = 0, rss_end = rss.empty() ? 0 : rss.back().kib;
-  for (const auto& s : rss) (s.t <= 60.0 ? rss_first_minute : rss_after) = std::max(s.t <= 60.0 ? rss_first_minute : rss_after, s.kib);
+  long rss_first_minute = 0, rss_after = 0, rss_end = 0, rss_shutdown = 0;
+  {
+    std::ofstream csv(dir / "server-rss.csv");
+    csv << "s,rss_kib,phase\n";
+    for (const auto& s : rss) {
+      const bool session = s.t < ended_at;
+      csv << s.t << ',' << s.kib << ',' << (session ? "session" : "shutdown") << '\n';
+      long& peak = !session ? rss_shutdown : s.t <= 60.0 ? rss_first_minute : rss_after;
+      peak = std::max(peak, s.kib);
+      if (session) rss_end = s.kib;
+    }
+  }
   const bool long_enough = o.session_s > 120.0;
 
   ordered_json j;
@@ -363,6 +376,7 @@ int run(const Options& o) {
   j["server_rss_mib"] = {{"first_minute_max", static_cast<double>(rss_first_minute) / 1024.0},
                          {"after_first_minute_max", static_cast<double>(rss_after) / 1024.0},
                          {"end", static_cast<double>(rss_end) / 1024.0},
+                         {"shutdown_max", static_cast<double>(rss_shutdown) / 1024.0},
                          {"every_30_s", series}};
   ordered_json by_attempts;
   for (std::size_t k = 1; k < attempts_hist.size(); ++k)
