@@ -109,6 +109,14 @@ velos_warnings(velos-soak)
 add_test(NAME integration.soak.quick COMMAND velos-soak --quick)
 set_tests_properties(integration.soak.quick PROPERTIES LABELS integration TIMEOUT 240 RUN_SERIAL TRUE)
 
+# Batches on Slurm: a real single-node Slurm (munged, slurmctld, slurmd) started in the test's own
+# folder on loopback ports, a sharded batch submitted through tools/slurm/submit-batch.sh, its
+# merge compared with a local batch byte for byte (docs/slurm.md). Skipped where Slurm cannot start.
+add_test(NAME integration.slurm.ShardedBatchEqualsLocal
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/TestSlurmBatch.sh $<TARGET_FILE:velos-sim> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/slurm-batch)
+set_tests_properties(integration.slurm.ShardedBatchEqualsLocal PROPERTIES LABELS integration TIMEOUT 900 SKIP_RETURN_CODE 77)
+
 # The renderer through a real OSMesa context: pixels, golden images (tests/data/render/golden).
 velos_test(test_render integration SOURCES integration/render/TestRenderPixels.cpp integration/render/TestGoldenImages.cpp
   LIBS velos_render)

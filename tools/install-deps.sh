@@ -21,6 +21,8 @@ packages=(
   libboost-dev libssl-dev openssl
   # tests and benchmarks; the browser tests drive Debian's Chromium headless
   libgtest-dev libgmock-dev libbenchmark-dev chromium
+  # batches on a cluster: the Slurm test starts its own single-node Slurm (docs/slurm.md)
+  slurmctld slurmd slurm-client munge
 )
 # The web page is built with Node.js and npm: Debian's, unless this machine has them already.
 if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
