@@ -68,22 +68,34 @@ nlohmann::ordered_json simplified_json(const analysis::SimplifiedResult& r) {
   return j;
 }
 
+std::string minutes_seconds(double s) {
+  const auto whole = static_cast<long>(std::lround(std::max(0.0, s)));
+  char text[32];
+  std::snprintf(text, sizeof text, "%ld:%02ld", whole / 60, whole % 60);
+  return text;
+}
+
+/// A bar on stderr (a terminal) with the time so far and the time left, from the mean pace.
 class Progress {
  public:
-  Progress(bool on, std::size_t total) : on_(on), total_(total) {}
+  Progress(bool on, std::size_t total) : on_(on), total_(total), t0_(Clock::now()) {}
   void tick() {
     const std::size_t d = ++done_;
     if (!on_) return;
     std::lock_guard lock(mutex_);
     const int width = 40;
     const auto filled = static_cast<int>(width * d / std::max<std::size_t>(1, total_));
-    std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu runs", filled, "########################################", width - filled, "", d, total_);
+    const double elapsed = std::chrono::duration<double>(Clock::now() - t0_).count();
+    const double left = elapsed / static_cast<double>(d) * static_cast<double>(total_ - d);
+    std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu runs, %s, %s left ", filled, "########################################", width - filled, "", d,
+                 total_, minutes_seconds(elapsed).c_str(), minutes_seconds(left).c_str());
     if (d == total_) std::fprintf(stderr, "\n");
   }
 
  private:
   bool on_;
   std::size_t total_;
+  Clock::time_point t0_;
   std::atomic<std::size_t> done_{0};
   std::mutex mutex_;
 };
@@ -102,12 +114,11 @@ int run_batch(const BatchOptions& o) {
   std::vector<scene::Scene> scenes;
   for (const auto& c : cases) scenes.push_back(scene::load_scene(o.scene, c, o.overrides));
   // One world per case and worker: navigation queries are not thread-safe. The motion record
-  // is built once per case and shared.
+  // is built once per case and shared: the first worker's worlds are built here, the others'
+  // by their own workers, while the first already runs.
   const unsigned jobs = std::max(1u, o.jobs);
   std::vector<std::vector<scene::World>> worlds(jobs);
   for (const auto& s : scenes) worlds[0].push_back(scene::build_world(s));
-  for (unsigned j = 1; j < jobs; ++j)
-    for (std::size_t c = 0; c < scenes.size(); ++c) worlds[j].push_back(scene::build_world(scenes[c], &worlds[0][c]));
 
   // This shard's runs: every K-th, from the I-th.
   std::vector<std::pair<std::size_t, std::uint32_t>> work;  // (case, run)
@@ -122,10 +133,26 @@ int run_batch(const BatchOptions& o) {
   Progress progress(o.progress, work.size());
   std::mutex error_mutex;
   std::string error;
+  // How busy the workers were: each one's time in runs (and in building its worlds), and when it
+  // found no more work, in s after the first worker began to run.
+  std::vector<double> busy_s(jobs, 0.0), idle_from_s(jobs, 0.0);
+  const auto runs_start = Clock::now();
   auto worker = [&](unsigned job) {
+    if (job > 0) try {
+        for (std::size_t c = 0; c < scenes.size(); ++c) worlds[job].push_back(scene::build_world(scenes[c], &worlds[0][c]));
+        busy_s[job] = std::chrono::duration<double>(Clock::now() - runs_start).count();
+      } catch (const std::exception& e) {
+        std::lock_guard lock(error_mutex);
+        if (error.empty()) error = e.what();
+        return;
+      }
     while (true) {
       const std::size_t k = next++;
-      if (k >= work.size()) return;
+      if (k >= work.size()) {
+        idle_from_s[job] = std::chrono::duration<double>(Clock::now() - runs_start).count();
+        return;
+      }
+      const auto run_start = Clock::now();
       try {
         const auto [c, r] = work[k];
         const std::uint64_t seed = run_seed(base_seed, r);
@@ -138,6 +165,7 @@ int run_batch(const BatchOptions& o) {
         std::lock_guard lock(error_mutex);
         if (error.empty()) error = e.what();
       }
+      busy_s[job] += std::chrono::duration<double>(Clock::now() - run_start).count();
       progress.tick();
     }
   };
@@ -148,6 +176,17 @@ int run_batch(const BatchOptions& o) {
   if (!error.empty()) throw std::runtime_error(error);
   for (std::size_t k = 0; k < work.size(); ++k) results[work[k].first].emplace_back(work[k].second, std::move(slots[k]));
   const double run_wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  // The workers' share of the wall time spent in runs, from the first run to the last's end; and
+  // the tail: from when the first worker found no more work to the end of the last run.
+  const double setup_s = std::chrono::duration<double>(runs_start - t0).count();
+  const double runs_wall = run_wall - setup_s;
+  double busy_sum = 0.0, first_idle = runs_wall;
+  for (unsigned j = 0; j < jobs; ++j) {
+    busy_sum += busy_s[j];
+    first_idle = std::min(first_idle, idle_from_s[j]);
+  }
+  const double busy = runs_wall > 0 ? busy_sum / (jobs * runs_wall) : 1.0;
+  const double tail = runs_wall - first_idle;
 
   fs::create_directories(o.out);
   auto meta = batch_json(base.name, fs::absolute(base.file).string(), o.overrides, cases, o.runs, base_seed);
@@ -166,13 +205,16 @@ int run_batch(const BatchOptions& o) {
   {
     std::ofstream log(o.out / "batch.log");
     log << "runs " << work.size() << "\njobs " << o.jobs << "\nwall_s " << wall << "\nagent_steps " << agent_steps.load()
-        << "\nagent_steps_per_s " << rate << "\n";
+        << "\nagent_steps_per_s " << rate << "\nsetup_s " << setup_s << "\nworkers_busy " << busy << "\ntail_s " << tail << "\n";
   }
   if (o.quiet) return 0;
   std::string which;
   if (sharded) which.append(", shard ").append(std::to_string(o.shard)).append("/").append(std::to_string(o.shards));
   std::printf("velos-sim batch: %zu runs (%zu cases x %u%s) in %.2f s wall with %u jobs: %.3g agent-steps/s\n", work.size(),
               cases.size(), o.runs, which.c_str(), wall, o.jobs, rate);
+  std::printf("velos-sim batch: %.2f s to build the worlds, then the runs kept the workers %.0f%% busy (the last %.2f s with "
+              "fewer runs than workers)\n",
+              setup_s, 100.0 * busy, tail);
   if (!sharded) print_case_summaries(o.out, cases);
   std::printf("velos-sim batch: wrote %s%s\n", o.out.c_str(), sharded ? " (a shard: merge the shards with velos-sim merge)" : "");
   return 0;
