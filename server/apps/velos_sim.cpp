@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   run->add_option("--seed", ro.seed, "Run seed (default: simulation.seed of the scene)")->each([&](const std::string&) { ro.seed_given = true; });
   run->add_option("--set", ro.overrides, "Override a scene value by its path, KEY=VALUE (repeatable), e.g. --set dt=0.025");
   run->add_option("--out", ro.out, "Output folder")->required();
+  run->add_option("--threads", ro.threads, "Threads for the crowd's step (results do not depend on it; default 1)")
+      ->check(CLI::Range(1u, 256u));
 
   server::BatchOptions bo;
   std::string shard;

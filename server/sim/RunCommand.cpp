@@ -20,7 +20,7 @@ int run_once(const RunOptions& o) {
   const scene::Scene sc = scene::load_scene(o.scene, o.case_name, o.overrides);
   const scene::World world = scene::build_world(sc);
   const std::uint64_t seed = o.seed_given ? o.seed : sc.seed;
-  scene::Run run = scene::make_run(sc, world, seed);
+  scene::Run run = scene::make_run(sc, world, seed, o.threads);
 
   fs::create_directories(o.out);
   nlohmann::json overrides = o.overrides;

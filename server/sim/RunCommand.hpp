@@ -13,6 +13,7 @@ struct RunOptions {
   bool seed_given{false};
   std::vector<std::string> overrides;
   std::filesystem::path out;
+  unsigned threads{1};  ///< for the crowd's step; the run's results do not depend on it
 };
 
 /// One run: DIR/arrivals.csv, DIR/trajectories.sqlite, DIR/summary.json. Returns the exit status.

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 #include "tests/support/Process.hpp"
 
@@ -55,4 +57,25 @@ TEST(CommandLine, ShippedSceneRunsEndToEnd) {
   EXPECT_EQ(rows, 20);
   EXPECT_TRUE(fs::exists(dir / "trajectories.sqlite"));
   EXPECT_TRUE(fs::exists(dir / "summary.json"));
+}
+
+// --threads splits the crowd's step; the run's results stay bit-identical (the core's guarantee).
+TEST(CommandLine, RunOnTwoThreadsEqualsOneThread) {
+  const auto dir = velos::test::fresh_dir("cli-threads");
+  auto slurp = [](const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  for (const char* threads : {"1", "2"}) {
+    const auto r = velos::test::run_process({VELOS_SIM, "run", VELOS_SCENE, "--case", "tipping", "--threads", threads, "--out",
+                                             (dir / threads).string()},
+                                            dir, 120s);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const std::string one = slurp(dir / "1" / "arrivals.csv");
+  EXPECT_GT(one.size(), 100u);
+  EXPECT_EQ(one, slurp(dir / "2" / "arrivals.csv"));
+  EXPECT_EQ(slurp(dir / "1" / "trajectories.sqlite"), slurp(dir / "2" / "trajectories.sqlite"));
+  EXPECT_EQ(velos::test::run_process({VELOS_SIM, "run", VELOS_SCENE, "--threads", "0", "--out", (dir / "0").string()}, dir, 30s).exit_code,
+            2);
 }
