@@ -109,6 +109,12 @@ velos_warnings(velos-soak)
 add_test(NAME integration.soak.quick COMMAND velos-soak --quick)
 set_tests_properties(integration.soak.quick PROPERTIES LABELS integration TIMEOUT 240 RUN_SERIAL TRUE)
 
+# The large-deck benchmark scenes (tools/make-large-deck.py) load and run.
+add_test(NAME integration.large_deck.GeneratedSceneRuns
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/TestLargeDeck.sh $<TARGET_FILE:velos-sim> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/large-deck)
+set_tests_properties(integration.large_deck.GeneratedSceneRuns PROPERTIES LABELS integration TIMEOUT 120)
+
 # Batches on Slurm: a real single-node Slurm (munged, slurmctld, slurmd) started in the test's own
 # folder on loopback ports, a sharded batch submitted through tools/slurm/submit-batch.sh, its
 # merge compared with a local batch byte for byte (docs/slurm.md). Skipped where Slurm cannot start.
