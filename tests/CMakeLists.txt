@@ -85,6 +85,12 @@ add_test(NAME integration.bench.runs
          COMMAND velos-bench --benchmark_min_time=0.01 --benchmark_filter=BM_PointBatch/1000$)
 set_tests_properties(integration.bench.runs PROPERTIES LABELS integration TIMEOUT 60)
 
+# velos-vs-detour: our step beside DetourCrowd on the same work (tools/bench prints the table).
+add_executable(velos-vs-detour bench/BenchVsDetour.cpp)
+target_link_libraries(velos-vs-detour PRIVATE velos_common RecastNavigation::DetourCrowd RecastNavigation::Detour CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
+velos_warnings(velos-vs-detour)
+
 # velos-session-bench: frame latency, step time beside a slow subscriber and a reliable recorder,
 # between processes over shared memory; figures in docs/session-performance.md. Run by hand
 # (build/tests/velos-session-bench); CI only checks that a short run works.
@@ -112,7 +118,7 @@ set_tests_properties(integration.soak.quick PROPERTIES LABELS integration TIMEOU
 # The large-deck benchmark scenes (tools/make-large-deck.py) load and run.
 add_test(NAME integration.large_deck.GeneratedSceneRuns
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/TestLargeDeck.sh $<TARGET_FILE:velos-sim> ${PROJECT_SOURCE_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/large-deck)
+          ${CMAKE_CURRENT_BINARY_DIR}/large-deck $<TARGET_FILE:velos-vs-detour>)
 set_tests_properties(integration.large_deck.GeneratedSceneRuns PROPERTIES LABELS integration TIMEOUT 120)
 
 # Batches on Slurm: a real single-node Slurm (munged, slurmctld, slurmd) started in the test's own

@@ -52,6 +52,11 @@ class DeckNavigation final : public crowd::Navigation {
   [[nodiscard]] const Topology& topology() const { return topology_; }
   /// True if p is on the deck's navigation mesh (within `tolerance` m).
   [[nodiscard]] bool walkable(std::uint16_t deck, const Vec2& p, double tolerance = 0.3) const;
+  /// The deck's navigation mesh, or null for an unknown deck.
+  [[nodiscard]] const NavMesh* navmesh(std::uint16_t deck) const {
+    const DeckGeometry* d = find(deck);
+    return d ? &d->navmesh : nullptr;
+  }
 
  private:
   const DeckGeometry* find(std::uint16_t deck) const;

@@ -467,6 +467,8 @@ int NavMesh::polygon_count() const { return impl_->polys; }
 const NavMeshParams& NavMesh::params() const { return impl_->params; }
 Vec3 NavMesh::query_half_extents() const { return Impl::query_half_extents(impl_->params); }
 
+dtNavMesh* NavMesh::detour_mesh() const { return impl_->mesh.get(); }
+
 // ---- cache ------------------------------------------------------------------------------------
 
 std::uint64_t NavMesh::cache_key(const TriangleMesh& deck, const NavMeshParams& params,

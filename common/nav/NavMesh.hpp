@@ -11,6 +11,8 @@
 #include "common/math/Vec.hpp"
 #include "common/nav/DeckMesh.hpp"
 
+class dtNavMesh;
+
 namespace velos::nav {
 
 /// How the deck is voxelised and which agent the mesh is cut for. Finer cells follow the walls
@@ -82,6 +84,9 @@ class NavMesh {
   /// Half-size (m, ship x, y, z) of the box in which find_path looks for the mesh around its
   /// ends: max(0.5, 2 agent_radius) horizontally, agent_height / 2 vertically.
   Vec3 query_half_extents() const;
+  /// The Detour mesh itself, for code that drives Detour directly (the benchmark beside
+  /// DetourCrowd). Recast's frame: y up, (x, z) = (ship x, -ship y).
+  dtNavMesh* detour_mesh() const;
 
   /// Writes the mesh (not the doors' open state) to `file` atomically: to a temporary file
   /// beside it, then renamed. @throws std::runtime_error on I/O failure.
