@@ -24,6 +24,9 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from deck_obj import DeckObj  # noqa: E402
+
 LENGTH, HALF_BEAM = 200.0, 15.0
 STATION = 15.0                       # length of each assembly station
 CORRIDOR = 2.5                       # width of every corridor
@@ -36,23 +39,8 @@ MID0, MID1 = X0 + STATION, X1 - STATION   # the cabin region
 
 
 def deck_mesh(z):
-    verts, faces = [], []
-
-    def quad(a, b, c, d):
-        base = len(verts)
-        verts.extend([a, b, c, d])
-        faces.append((base + 1, base + 2, base + 3, base + 4))
-
-    def floor(x0, x1, y0, y1):
-        quad((x0, y0, z), (x1, y0, z), (x1, y1, z), (x0, y1, z))
-
-    def block(x0, x1, y0, y1):
-        z1 = z + WALL
-        quad((x0, y0, z), (x1, y0, z), (x1, y0, z1), (x0, y0, z1))
-        quad((x1, y0, z), (x1, y1, z), (x1, y1, z1), (x1, y0, z1))
-        quad((x1, y1, z), (x0, y1, z), (x0, y1, z1), (x1, y1, z1))
-        quad((x0, y1, z), (x0, y0, z), (x0, y0, z1), (x0, y1, z1))
-
+    mesh = DeckObj(z, WALL)
+    floor, block = mesh.floor, mesh.box
     floor(X0, MID0, -HALF_BEAM, HALF_BEAM)
     floor(MID1, X1, -HALF_BEAM, HALF_BEAM)
     h = CORRIDOR / 2
@@ -72,8 +60,7 @@ def deck_mesh(z):
             block(bays[k], bays[k + 1], y0, y1)
     lines = ["# One deck of the large-deck benchmark scene, written by tools/make-large-deck.py.",
              "# Ship frame, metres, z up; floor at z = %.1f m: %.0f m x %.0f m." % (z, LENGTH, 2 * HALF_BEAM)]
-    lines += ["v %.3f %.3f %.3f" % v for v in verts]
-    lines += ["f %d %d %d %d" % f for f in faces]
+    lines += mesh.lines()
     return "\n".join(lines) + "\n"
 
 

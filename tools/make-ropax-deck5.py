@@ -7,6 +7,9 @@ Ship frame (x forward, y to port, z up), metres, origin at P (midships, centreli
 The part of Deck 5 the example walks: the aft accommodation block with its two cabin corridors,
 and the lounge forward of it that serves as assembly station. Floor at z = 12.5 m.
 """
+import os
+import sys
+
 Z = 12.5
 H = 2.5  # deck height to the ceiling, for the walls
 
@@ -14,24 +17,11 @@ X_AFT, X_LOUNGE, X_FWD = -20.0, -6.0, 10.0   # block aft end, cabins/lounge boun
 Y = 12.0                                    # half breadth of the accommodation block
 CORRIDOR = (3.5, 5.3)                        # |y| of each cabin corridor's sides: 1.8 m wide
 
-verts, faces = [], []
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from deck_obj import DeckObj  # noqa: E402
 
-def quad(a, b, c, d):
-    base = len(verts)
-    verts.extend([a, b, c, d])
-    faces.append((base + 1, base + 2, base + 3, base + 4))
-
-def floor(x0, x1, y0, y1):
-    quad((x0, y0, Z), (x1, y0, Z), (x1, y1, Z), (x0, y1, Z))
-
-def box(x0, x1, y0, y1):
-    """The walls of a block from the floor to the ceiling (cabins, a counter). No floor is laid
-    under it and it has no roof, so nothing inside or on top of it is walkable."""
-    z0, z1 = Z, Z + H
-    quad((x0, y0, z0), (x1, y0, z0), (x1, y0, z1), (x0, y0, z1))
-    quad((x1, y0, z0), (x1, y1, z0), (x1, y1, z1), (x1, y0, z1))
-    quad((x1, y1, z0), (x0, y1, z0), (x0, y1, z1), (x1, y1, z1))
-    quad((x0, y1, z0), (x0, y0, z0), (x0, y0, z1), (x0, y1, z1))
+mesh = DeckObj(Z, H)
+floor, box = mesh.floor, mesh.box
 
 print("# Deck 5 of the generic RO-RO passenger ship: aft accommodation block and lounge.")
 print("# Written by tools/make-ropax-deck5.py. Ship frame, metres, z up; floor at z = %.1f m." % Z)
@@ -45,7 +35,4 @@ floor(X_AFT, X_LOUNGE, -CORRIDOR[1], -CORRIDOR[0])
 box(X_AFT, X_LOUNGE, CORRIDOR[1], Y)             # port cabins
 box(X_AFT, X_LOUNGE, -CORRIDOR[0], CORRIDOR[0])  # centre cabins
 box(X_AFT, X_LOUNGE, -Y, -CORRIDOR[1])           # starboard cabins
-for v in verts:
-    print("v %.3f %.3f %.3f" % v)
-for f in faces:
-    print("f %d %d %d %d" % f)
+print("\n".join(mesh.lines()))
