@@ -46,17 +46,17 @@ struct Row {
   [[nodiscard]] double ns_per_agent_step() const { return rate() > 0 ? 1e9 / rate() : 0.0; }
 };
 
-std::size_t heap_in_use() { return mallinfo2().uordblks; }
+double heap_in_use() { return static_cast<double>(mallinfo2().uordblks); }
 
 Row ours(const std::string& folder, const std::vector<std::string>& overrides, const std::string& side, unsigned threads, int warmup,
          int steps) {
   const scene::Scene sc = scene::load_scene(folder, {}, overrides);
   const scene::World world = scene::build_world(sc);
-  const std::size_t before = heap_in_use();
+  const double before = heap_in_use();
   scene::Run run = scene::make_run(sc, world, sc.seed, threads);
   for (int k = 0; k < warmup; ++k) run.sim.step();
   Row r{side, run.sim.crowd().size(), threads, steps};
-  r.bytes_per_agent = static_cast<double>(heap_in_use() - before) / static_cast<double>(r.agents);
+  r.bytes_per_agent = (heap_in_use() - before) / static_cast<double>(r.agents);
   // By id: the step reorders the agents' slots (by grid cell, every 50 ticks).
   auto position_of = [&](std::uint32_t id) { return run.sim.crowd().position[run.sim.slot_of(id)]; };
   std::vector<Vec2> from(r.agents);
@@ -90,7 +90,7 @@ Row detour(const std::string& folder, int warmup, int steps, double dt) {
   std::map<std::uint16_t, double> deck_z;
   for (const auto& d : sc.geometry.decks) deck_z[d.id] = d.z;
 
-  const std::size_t before = heap_in_use();
+  const double before = heap_in_use();
   std::vector<std::unique_ptr<dtCrowd, CrowdDeleter>> crowds;
   for (const auto& [deck, people] : by_deck) {
     const nav::NavMesh* mesh = world.navigation->navmesh(deck);
@@ -129,7 +129,7 @@ Row detour(const std::string& folder, int warmup, int steps, double dt) {
   for (int k = 0; k < warmup; ++k)
     for (auto& cr : crowds) cr->update(f, nullptr);
   Row r{"dtCrowd", c.size(), 1, steps};
-  r.bytes_per_agent = static_cast<double>(heap_in_use() - before) / static_cast<double>(r.agents);
+  r.bytes_per_agent = (heap_in_use() - before) / static_cast<double>(r.agents);
   auto positions = [&] {
     std::vector<std::array<float, 3>> p;
     for (auto& cr : crowds)
