@@ -9,6 +9,7 @@
 
 #include <unistd.h>
 
+#include "idl/transport/TransportOption.hpp"
 #include "client/capture/LiveTimeline.hpp"
 #include "common/app/CliMain.hpp"
 #include "idl/transport/Invitation.hpp"
@@ -199,7 +200,7 @@ int main(int argc, char** argv) {
   app.add_option("--scene", o.scene, "Draw this scene (file or folder) instead of the one the source names");
   app.add_option("--domain", o.domain, "Capture the live session on this DDS domain (0..232)")->check(CLI::Range(0, 232));
   app.add_option("--partition", o.partition, "The live session's DDS partition");
-  app.add_option("--transport", o.transport, "shm (data over shared memory, discovery over UDP on 127.0.0.1; the default) or udp-localhost")->check(CLI::IsMember({"shm", "udp-localhost"}));
+  app.add_option("--transport", o.transport, transport::kTransportOptionHelp)->check(CLI::IsMember({"shm", "udp-localhost"}));
   app.add_option("--discovery-server", o.discovery_server, "Discover the live session through a Discovery Server at HOST:PORT");
   app.add_option("--name", o.name, "Observer name in the live session (default capture)");
   app.add_option("--secure", o.secure, "Capture a secure session (DDS Security) with an observer's invitation folder "

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "idl/transport/TransportOption.hpp"
 #include "client/script/Script.hpp"
 #include "client/script/ScriptRunner.hpp"
 #include "client/session/JoiningClient.hpp"
@@ -196,7 +197,7 @@ int main(int argc, char** argv) {
                  "Join a secure session (DDS Security) with this invitation folder of tools/velos-invite "
                  "(velos-invite add DIR NAME ROLE makes DIR/people/NAME; docs/security.md)")
       ->check(CLI::ExistingDirectory);
-  app.add_option("--transport", o.transport, "shm (data over shared memory, discovery over UDP on 127.0.0.1; the default) or udp-localhost")
+  app.add_option("--transport", o.transport, transport::kTransportOptionHelp)
       ->check(CLI::IsMember({"shm", "udp-localhost"}));
   app.add_option("--partition", o.partition,
                  "A DDS partition for the session: sessions on one domain (or one Discovery Server) are kept apart by it");

@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdio>
 
+#include "idl/transport/TransportOption.hpp"
 #include "common/app/CliMain.hpp"
 #include "idl/transport/Invitation.hpp"
 #include "idl/transport/Names.hpp"
@@ -100,7 +101,7 @@ int main(int argc, char** argv) {
                "velos-gateway"};
   Options o;
   app.add_option("--domain", o.domain, "DDS domain id of the session (0..232)")->check(CLI::Range(0, 232));
-  app.add_option("--transport", o.transport, "shm (data over shared memory, discovery over UDP on 127.0.0.1; the default) or udp-localhost")
+  app.add_option("--transport", o.transport, transport::kTransportOptionHelp)
       ->check(CLI::IsMember({"shm", "udp-localhost"}));
   auto* partition = app.add_option("--partition", o.partition, "The session's DDS partition, if it has one");
   app.add_option("--discovery-server", o.discovery_server, "Discover through a Fast DDS Discovery Server at HOST:PORT")

@@ -6,6 +6,7 @@
 #include <optional>
 #include <set>
 
+#include "idl/transport/TransportOption.hpp"
 #include "common/app/CliMain.hpp"
 #include "common/scene/SceneLoader.hpp"
 #include "idl/transport/Invitation.hpp"
@@ -195,7 +196,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed, "Run seed (default: simulation.seed of the scene)")
       ->each([&](const std::string&) { o.seed_given = true; });
   app.add_option("--domain", o.domain, "DDS domain id (0..232); one per session on a host")->check(CLI::Range(0, 232));
-  app.add_option("--transport", o.transport, "shm (data over shared memory, discovery over UDP on 127.0.0.1; the default) or udp-localhost")
+  app.add_option("--transport", o.transport, transport::kTransportOptionHelp)
       ->check(CLI::IsMember({"shm", "udp-localhost"}));
   app.add_option("--partition", o.partition,
                  "A DDS partition for the session: sessions on one domain (or one Discovery Server) are kept apart by it");
