@@ -34,10 +34,6 @@ jobs="${VELOS_JOBS:-2}"
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_COMPILER=g++ -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DVELOS_SANITIZE=address,undefined
-else
-  # An existing build folder configured before a target was added does not know it yet, and
-  # ninja refuses an unknown target before it would regenerate.
-  cmake "$build" >/dev/null
 fi
 # CI's share: the programs of every unit test, and of the tests of live sessions.
 ci_targets=(test_common test_ship test_nav test_demographics test_idl test_server test_client test_client_script
