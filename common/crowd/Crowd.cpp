@@ -17,39 +17,45 @@ const char* to_string(AgentStatus s) {
 }
 
 std::size_t Crowd::add(const AgentSpec& a) {
-  id.push_back(static_cast<std::uint32_t>(position.size()));
-  position.push_back(a.position);
-  velocity.push_back(Vec2::Zero());
-  deck.push_back(a.deck);
-  max_speed.push_back(a.max_speed);
-  max_force.push_back(a.max_force);
-  mind.push_back(a.mind);
-  group.push_back(a.group);
-  leader.push_back(a.leader);
-  role.push_back(a.role);
-  demographic.push_back(a.demographic);
-  stairs_up_speed.push_back(a.stairs_up_speed);
-  stairs_down_speed.push_back(a.stairs_down_speed);
-  goal.push_back(a.goal);
-  goal_deck.push_back(a.goal_deck == kSameDeck ? a.deck : a.goal_deck);
-  route_stair.push_back(kNoStair);
-  on_stair.push_back(kNoStair);
-  stair_progress.push_back(0.0);
-  path.emplace_back();
-  path_cursor.push_back(0);
-  needs_plan.push_back(1);
-  status.push_back(AgentStatus::Waiting);
-  response_time.push_back(a.response_time);
-  start_time.push_back(-1.0);
-  arrival_time.push_back(-1.0);
-  wander_angle.push_back(0.0);
-  rng_state.push_back(a.seed);
-  mii_count.push_back(0);
-  time_in_mii.push_back(0.0);
-  time_slowed.push_back(0.0);
-  recovered_at.push_back(-1.0);
-  over_threshold.push_back(0);
-  return position.size() - 1;
+  const std::size_t slot = size();
+  for_each_column([](auto& column) { column.emplace_back(); });
+  id[slot] = static_cast<std::uint32_t>(slot);
+  assign(slot, a);
+  return slot;
+}
+
+void Crowd::assign(std::size_t slot, const AgentSpec& a) {
+  position[slot] = a.position;
+  velocity[slot] = Vec2::Zero();
+  deck[slot] = a.deck;
+  max_speed[slot] = a.max_speed;
+  max_force[slot] = a.max_force;
+  mind[slot] = a.mind;
+  group[slot] = a.group;
+  leader[slot] = a.leader;
+  role[slot] = a.role;
+  demographic[slot] = a.demographic;
+  stairs_up_speed[slot] = a.stairs_up_speed;
+  stairs_down_speed[slot] = a.stairs_down_speed;
+  goal[slot] = a.goal;
+  goal_deck[slot] = a.goal_deck == kSameDeck ? a.deck : a.goal_deck;
+  route_stair[slot] = kNoStair;
+  on_stair[slot] = kNoStair;
+  stair_progress[slot] = 0.0;
+  path[slot].clear();
+  path_cursor[slot] = 0;
+  needs_plan[slot] = 1;
+  status[slot] = AgentStatus::Waiting;
+  response_time[slot] = a.response_time;
+  start_time[slot] = -1.0;
+  arrival_time[slot] = -1.0;
+  wander_angle[slot] = 0.0;
+  rng_state[slot] = a.seed;
+  mii_count[slot] = 0;
+  time_in_mii[slot] = 0.0;
+  time_slowed[slot] = 0.0;
+  recovered_at[slot] = -1.0;
+  over_threshold[slot] = 0;
 }
 
 namespace {
@@ -63,16 +69,7 @@ void permute_column(std::vector<T>& column, std::span<const std::uint32_t> order
 }  // namespace
 
 void Crowd::permute(std::span<const std::uint32_t> order) {
-  // A column added to Crowd must be added here too: this fails to compile until it is.
-  static_assert(sizeof(Crowd) == 32 * sizeof(std::vector<int>), "Crowd::permute must move every column");
-  auto p = [&](auto& column) { permute_column(column, order); };
-  p(id); p(position); p(velocity); p(deck); p(max_speed); p(max_force);
-  p(mind); p(group); p(leader); p(role); p(demographic);
-  p(stairs_up_speed); p(stairs_down_speed);
-  p(goal); p(goal_deck); p(route_stair); p(on_stair); p(stair_progress); p(path); p(path_cursor); p(needs_plan);
-  p(status); p(response_time); p(start_time); p(arrival_time);
-  p(wander_angle); p(rng_state);
-  p(mii_count); p(time_in_mii); p(time_slowed); p(recovered_at); p(over_threshold);
+  for_each_column([&](auto& column) { permute_column(column, order); });
 }
 
 std::size_t Crowd::arrived_count() const {

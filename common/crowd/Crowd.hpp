@@ -1,6 +1,5 @@
 #pragma once
-/// The agents, as arrays (structure of arrays): the step reads and writes whole columns. An
-/// agent's index is its id for the whole run.
+/// The agents, as arrays (structure of arrays): the step reads and writes whole columns.
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -45,6 +44,7 @@ struct AgentSpec {
 
 /// Columns are indexed by slot. An agent's id (its index when added) stays the same for the whole
 /// run; its slot may change when the simulation reorders agents for memory locality: `id[slot]`.
+/// (A departed avatar's id and slot go to a later avatar: Simulation::add_avatar.)
 struct Crowd {
   std::vector<std::uint32_t> id;
   // Kinematics.
@@ -88,9 +88,26 @@ struct Crowd {
   [[nodiscard]] std::size_t size() const { return position.size(); }
   /// Appends an agent and returns its index (= its id, and its slot until a reorder).
   std::size_t add(const AgentSpec& spec);
+  /// Slot `slot` (its id kept) starts over as a new agent made from `spec`.
+  void assign(std::size_t slot, const AgentSpec& spec);
   /// Reorders the agents: new slot k holds what slot `order[k]` held. `order` is a permutation.
   void permute(std::span<const std::uint32_t> order);
   [[nodiscard]] std::size_t arrived_count() const;
+
+ private:
+  /// `f(column)` for every column. A column added to Crowd must be added here too: this fails to
+  /// compile until it is.
+  template <typename F>
+  void for_each_column(F&& f) {
+    static_assert(sizeof(Crowd) == 32 * sizeof(std::vector<int>), "Crowd::for_each_column must visit every column");
+    f(id); f(position); f(velocity); f(deck); f(max_speed); f(max_force);
+    f(mind); f(group); f(leader); f(role); f(demographic);
+    f(stairs_up_speed); f(stairs_down_speed);
+    f(goal); f(goal_deck); f(route_stair); f(on_stair); f(stair_progress); f(path); f(path_cursor); f(needs_plan);
+    f(status); f(response_time); f(start_time); f(arrival_time);
+    f(wander_angle); f(rng_state);
+    f(mii_count); f(time_in_mii); f(time_slowed); f(recovered_at); f(over_threshold);
+  }
 };
 
 }  // namespace velos::crowd

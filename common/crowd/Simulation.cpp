@@ -125,6 +125,16 @@ void Simulation::resize_scratch() {
   points_.resize(static_cast<Eigen::Index>(n));
 }
 
+std::optional<std::uint32_t> Simulation::reusable_avatar() const {
+  if (config_.avatar_reuse_after < 0.0) return std::nullopt;
+  const auto wait = static_cast<std::uint64_t>(std::ceil(config_.avatar_reuse_after / config_.dt - 1e-9));
+  std::optional<std::uint32_t> best;
+  std::uint64_t best_tick = 0;
+  for (const auto& [id, left] : removed_at_)  // in id order: the lowest of those that left first
+    if (tick_ >= left + wait && (!best || left < best_tick)) best = id, best_tick = left;
+  return best;
+}
+
 std::uint32_t Simulation::add_avatar(AgentSpec spec) {
   if (spec.deck >= deck_z_.size()) throw std::invalid_argument("Simulation: an avatar on an unknown deck");
   if (!(spec.max_speed > 0.0)) throw std::invalid_argument("Simulation: an avatar's max_speed must be positive");
@@ -132,17 +142,32 @@ std::uint32_t Simulation::add_avatar(AgentSpec spec) {
   spec.leader = kNoLeader;
   spec.goal = spec.position;
   spec.goal_deck = spec.deck;
-  const std::size_t slot = crowd_.add(spec);
-  const auto id = static_cast<std::uint32_t>(slot_of_.size());
+  std::uint32_t id = 0;
+  std::size_t slot = 0;
+  if (const auto reuse = reusable_avatar()) {
+    id = *reuse;
+    slot = slot_of_[id];
+    removed_at_.erase(id);
+    crowd_.assign(slot, spec);
+    speed_factor_[slot] = 1.0;
+    severity_[slot] = 0.0;
+    guide_factor_[slot] = 1.0;
+    next_plan_time_[slot] = 0.0;
+    next_velocity_[slot] = Vec2::Zero();
+    apart_velocity_[slot] = Vec2::Zero();
+  } else {
+    slot = crowd_.add(spec);
+    id = static_cast<std::uint32_t>(slot_of_.size());
+    resize_scratch();
+    slot_of_[id] = static_cast<std::uint32_t>(slot);
+    ++avatars_;
+  }
   crowd_.status[slot] = AgentStatus::Moving;
   crowd_.needs_plan[slot] = 0;
   crowd_.start_time[slot] = time();
-  resize_scratch();
-  slot_of_[id] = static_cast<std::uint32_t>(slot);
   next_wander_angle_[slot] = crowd_.wander_angle[slot];
   next_rng_state_[slot] = crowd_.rng_state[slot];
   avatar_command_[id] = AvatarCommand{};
-  ++avatars_;
   return id;
 }
 

@@ -48,6 +48,9 @@ struct SimulationConfig {
   /// `reorder_min_agents`: smaller ones fit in the cache anyway.
   std::uint32_t reorder_interval{50};
   std::size_t reorder_min_agents{2048};
+  /// s: an avatar that left gives its id and slot to the next avatar added at least this long
+  /// after, so that the crowd does not grow with every join of a long session; negative: never.
+  double avatar_reuse_after{10.0};
 };
 
 enum class EventKind : std::uint8_t { Started, Arrived, MiiStarted, MiiEnded, NoRoute };
@@ -89,8 +92,13 @@ class Simulation {
   /// Adds an avatar (spec.role is set to Avatar) standing at spec.position on spec.deck; returns
   /// its id. It moves only by set_avatar_command(), at most at spec.max_speed, and never into a
   /// wall; no MII stops it and it never arrives. Throws std::invalid_argument for a deck the
-  /// simulation does not know.
+  /// simulation does not know. It takes the id and slot of the avatar that left first, at least
+  /// config.avatar_reuse_after ago (the lowest such id), if there is one; else a new one.
   std::uint32_t add_avatar(AgentSpec spec);
+  /// Slots avatars hold in the crowd: present, or left and not yet given to another.
+  [[nodiscard]] std::size_t avatar_slots() const { return avatars_; }
+  /// add_avatar() would reuse a departed avatar's slot rather than grow the crowd.
+  [[nodiscard]] bool has_reusable_avatar_slot() const { return reusable_avatar().has_value(); }
   /// Throws std::invalid_argument unless `id` is an avatar still present.
   void set_avatar_command(std::uint32_t id, const AvatarCommand& command);
   /// The avatar leaves: it stops being an obstacle (status Removed).
@@ -102,6 +110,7 @@ class Simulation {
   [[nodiscard]] std::uint64_t tick() const { return tick_; }
   [[nodiscard]] double time() const { return static_cast<double>(tick_) * config_.dt; }
   [[nodiscard]] double dt() const { return config_.dt; }
+  [[nodiscard]] const SimulationConfig& config() const { return config_; }
   /// The agents by slot (see Crowd: `crowd().id[slot]` is the agent's id).
   [[nodiscard]] const Crowd& crowd() const { return crowd_; }
   /// The slot of agent `id`.
@@ -109,13 +118,15 @@ class Simulation {
   [[nodiscard]] const ship::ShipState& ship() const { return ship_; }
   /// Every agent that is not an avatar has arrived.
   [[nodiscard]] bool all_arrived() const { return crowd_.arrived_count() + avatars_ == crowd_.size(); }
-  [[nodiscard]] std::size_t avatar_count() const { return avatars_; }
+  /// Agents that are not avatars (present or gone).
+  [[nodiscard]] std::size_t scene_agents() const { return crowd_.size() - avatars_; }
   /// Events of the last tick.
   [[nodiscard]] const std::vector<Event>& events() const { return events_; }
   /// Per slot, for the last tick: the factor on max_velocity from the ship's motion (0..1).
   [[nodiscard]] const std::vector<double>& speed_factors() const { return speed_factor_; }
 
  private:
+  [[nodiscard]] std::optional<std::uint32_t> reusable_avatar() const;
   void reorder_for_locality();
   void sample_ship_motion();
   void start_agents();
@@ -172,7 +183,7 @@ class Simulation {
   std::vector<std::uint32_t> slot_of_;                 // by id
   std::vector<AvatarCommand> avatar_command_;          // by id (unused for the others)
   std::map<std::uint32_t, std::uint64_t> removed_at_;  // avatar id -> the tick it left at
-  std::size_t avatars_{0};
+  std::size_t avatars_{0};                             // slots held by avatars
   ship::PointBatch points_;
   ship::PointBatchResult tipping_;
   // Inclination, the same for everyone on board at this tick.

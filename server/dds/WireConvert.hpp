@@ -8,12 +8,9 @@
 #include "common/crowd/Simulation.hpp"
 #include "idl/transport/AgentCodes.hpp"
 #include "idl/transport/Topics.hpp"
+#include "server/session/SessionHost.hpp"
 
 namespace velos::server {
-
-/// s of simulated time an avatar that left is still sent, with status removed: long enough for
-/// every client to see it go; then its slot is no longer sent (frames do not grow with every join).
-inline constexpr double kRemovedAvatarShown = 2.0;
 
 /// The ids sent at this tick: every agent but the avatars that left kRemovedAvatarShown ago.
 [[nodiscard]] std::vector<std::uint32_t> ids_on_the_wire(const crowd::Simulation& sim);

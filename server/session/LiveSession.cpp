@@ -161,7 +161,7 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
   const auto& st = pub.stats();
   std::fprintf(stderr, "velos-server: finished at tick %llu (t = %.2f s), %zu/%zu arrived, %llu frames published%s\n",
                static_cast<unsigned long long>(host.sim().tick()), host.sim().time(), host.sim().crowd().arrived_count(),
-               host.sim().crowd().size() - host.sim().avatar_count(), static_cast<unsigned long long>(st.frames),
+               host.sim().scene_agents(), static_cast<unsigned long long>(st.frames),
                st.failed_writes ? ", some writes failed (dropped)" : "");
   std::fprintf(stderr, "velos-server: %llu inputs applied%s\n", static_cast<unsigned long long>(applied),
                rec ? " and recorded" : "");

@@ -89,7 +89,10 @@ SessionHost::SessionHost(scene::Scene scene, HostOptions options)
       status_(options.wait_start ? SessionStatus::SESSION_WAITING : SessionStatus::SESSION_RUNNING),
       speed_(options.speed) {
   index_groups();
-  const std::size_t most = static_cast<std::size_t>(transport::kMaxChunks) * transport::kAgentsPerChunk - kMaxAvatarsPerRun;
+  // A client must see an avatar leave (frames show it kRemovedAvatarShown) before its id is another's.
+  if (!(run_->sim.config().avatar_reuse_after > kRemovedAvatarShown))
+    throw std::logic_error("SessionHost: avatar ids must be reused later than a departed avatar is shown");
+  const std::size_t most = static_cast<std::size_t>(transport::kMaxChunks) * transport::kAgentsPerChunk - kMaxAvatarSlots;
   if (run_->sim.crowd().size() > most)
     throw scene::InputError(scene_.file, 0, 0,
                             "a session of " + std::to_string(run_->sim.crowd().size()) + " agents is more than its frames can carry",
@@ -136,7 +139,7 @@ void SessionHost::spawn_avatar(ParticipantInfo& p) {
     deck = scene_.points.begin()->second.deck;
     at = scene_.points.begin()->second.at;
   }
-  const double k = static_cast<double>(run_->sim.avatar_count());
+  const double k = static_cast<double>(avatars_spawned_);
   for (int ring = 0; ring < 8; ++ring) {
     const double r = 0.7 * (ring + (k > 0 ? 1 : 0));
     const double a = k * 2.399963;  // the golden angle: avatars spread around the point
@@ -225,10 +228,11 @@ void SessionHost::on_join(const Join& j) {
       return reject_input(j, "client " + j.client() + " has already joined as participant " + std::to_string(p.id()));
   if (participants_.size() >= options_.max_participants)
     return reject_input(j, "the session is full (" + std::to_string(options_.max_participants) + " participants)");
-  // An avatar's slot stays in the crowd after its participant leaves (ids are never reused, which
-  // keeps replays simple): bound how many a run may have had. A reset clears them.
-  if (j.role() != Role::ROLE_OBSERVER && avatars_spawned_ >= kMaxAvatarsPerRun)
-    return reject_input(j, "this run has had " + std::to_string(kMaxAvatarsPerRun) + " avatars; a designer's reset makes room");
+  // A departed avatar's slot goes to a newcomer only some seconds after it left, so that many
+  // joining and leaving at once could fill the frames: bound the slots.
+  if (j.role() != Role::ROLE_OBSERVER && run_->sim.avatar_slots() >= kMaxAvatarSlots && !run_->sim.has_reusable_avatar_slot())
+    return reject_input(j, std::to_string(kMaxAvatarSlots) + " avatars are in this run or left it in the last " +
+                               std::to_string(static_cast<int>(run_->sim.config().avatar_reuse_after)) + " s; join again shortly");
   ParticipantInfo p;
   p.id(next_participant_++);
   p.client(j.client());

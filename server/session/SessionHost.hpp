@@ -29,8 +29,13 @@ using Input = std::variant<Join, Leave, AvatarInput, CrewAction, SessionControl>
 /// A one-line description of an input, for logs and the recording.
 [[nodiscard]] std::string describe(const Input& input);
 
-/// Avatars one run may have had (their slots stay after they leave; a reset clears them).
-inline constexpr std::uint32_t kMaxAvatarsPerRun = 256;
+/// s of simulated time an avatar that left is still sent, with status removed: long enough for
+/// every client to see it go; then its slot is no longer sent (frames do not grow with every join).
+inline constexpr double kRemovedAvatarShown = 2.0;
+
+/// Slots avatars may hold in a run's crowd: those present, and those that left too recently to
+/// give their slot to a newcomer (Simulation::add_avatar reuses a slot avatar_reuse_after later).
+inline constexpr std::uint32_t kMaxAvatarSlots = 256;
 
 struct HostOptions {
   std::uint64_t seed{1};

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <memory>
 
@@ -146,6 +147,71 @@ TEST(Avatars, JoinsMidRunAreDeterministicThroughReordering) {
   const auto a = run(), b = run();
   ASSERT_EQ(a.size(), 124u);
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+}
+
+// A departed avatar's id and slot go to the next avatar added config.avatar_reuse_after (10 s)
+// after it left, not before: the crowd does not grow with every join of a long session. The
+// newcomer starts afresh where it is placed, and the same joins and leaves give the same ids and
+// states (replays and resumes stay bit-identical).
+TEST(Avatars, DepartedAvatarsSlotIsReusedAfterTheDelay) {
+  auto run = [] {
+    SimulationConfig cfg = config(0.2);
+    cfg.reorder_interval = 7;
+    cfg.reorder_min_agents = 1;
+    Simulation sim(single_file(), {walking_mind()}, std::make_shared<ship::StillWater>(), cfg);
+    const auto first = sim.add_avatar(avatar_at(Vec2(12.0, 3.0)));
+    const auto second = sim.add_avatar(avatar_at(Vec2(12.0, -3.0)));
+    sim.set_avatar_command(first, {AvatarCommand::Mode::Velocity, Vec2(0.5, 0.0)});
+    for (int k = 0; k < 20; ++k) sim.step();
+    sim.remove_avatar(second);
+    sim.remove_avatar(first);
+    const std::uint64_t left = sim.tick();
+    const auto wait = static_cast<std::uint64_t>(std::llround(10.0 / cfg.dt));
+    while (sim.tick() < left + wait - 1) sim.step();
+    EXPECT_FALSE(sim.has_reusable_avatar_slot());
+    const auto early = sim.add_avatar(avatar_at(Vec2(14.0, 3.0)));  // 9.95 s after: a new slot
+    EXPECT_EQ(early, 7u);
+    sim.step();
+    EXPECT_TRUE(sim.has_reusable_avatar_slot());
+    const auto reused = sim.add_avatar(avatar_at(Vec2(16.0, 2.0)));
+    EXPECT_EQ(reused, first);  // both left at one tick: the lower id first
+    const std::size_t i = sim.slot_of(reused);
+    EXPECT_EQ(sim.crowd().id[i], reused);
+    EXPECT_TRUE(sim.is_present_avatar(reused));
+    EXPECT_FALSE(sim.removed_at(reused).has_value());
+    EXPECT_EQ(sim.crowd().status[i], AgentStatus::Moving);
+    EXPECT_EQ(sim.crowd().position[i], Vec2(16.0, 2.0));
+    EXPECT_EQ(sim.crowd().velocity[i], Vec2::Zero());
+    EXPECT_EQ(sim.crowd().size(), 8u);
+    EXPECT_EQ(sim.avatar_slots(), 3u);
+    EXPECT_EQ(sim.scene_agents(), 5u);
+    EXPECT_EQ(sim.add_avatar(avatar_at(Vec2(16.0, -2.0))), second);
+    EXPECT_FALSE(sim.has_reusable_avatar_slot());
+    EXPECT_EQ(sim.crowd().size(), 8u);
+    sim.set_avatar_command(reused, {AvatarCommand::Mode::Target, Vec2(18.0, 2.0)});
+    for (int k = 0; k < 100; ++k) sim.step();
+    EXPECT_NEAR(sim.crowd().position[sim.slot_of(reused)].x(), 18.0, 0.3);
+    std::vector<double> state;
+    for (std::uint32_t id = 0; id < sim.crowd().size(); ++id) {
+      state.push_back(sim.crowd().position[sim.slot_of(id)].x());
+      state.push_back(sim.crowd().position[sim.slot_of(id)].y());
+    }
+    return state;
+  };
+  const auto a = run(), b = run();
+  ASSERT_EQ(a.size(), 16u);
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+}
+
+// avatar_reuse_after < 0: every avatar gets a new slot.
+TEST(Avatars, NegativeReuseDelayNeverReuses) {
+  SimulationConfig cfg = config();
+  cfg.avatar_reuse_after = -1.0;
+  Simulation sim(single_file(), {walking_mind()}, std::make_shared<ship::StillWater>(), cfg);
+  sim.remove_avatar(sim.add_avatar(avatar_at(Vec2(12.0, 3.0))));
+  for (int k = 0; k < 400; ++k) sim.step();
+  EXPECT_FALSE(sim.has_reusable_avatar_slot());
+  EXPECT_EQ(sim.add_avatar(avatar_at(Vec2(12.0, 3.0))), 6u);
 }
 
 // Bodies do not overlap in a crowd converging on one point either: without body exclusion the

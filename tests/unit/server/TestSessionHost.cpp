@@ -98,6 +98,39 @@ TEST(SessionHost, JoinsAndTheirRejections) {
   EXPECT_EQ(h.session_info().participants().size(), 2u);
 }
 
+// A long session of many short visits: a departed avatar's slot goes to a later joiner once it
+// has been gone avatar_reuse_after (10 s), so the crowd stays bounded; 256 slots held at once
+// (all joined and left within 10 s) refuse the next join with a reason, and it gets in later.
+TEST(SessionHost, ShortVisitsReuseAvatarSlots) {
+  SessionHost h = host();
+  auto visit = [&h](const std::string& client) {
+    h.apply(join(client, Role::ROLE_PASSENGER));
+    const auto& ps = h.participants();
+    if (ps.empty() || ps.back().client() != client) return -1;
+    const std::int32_t avatar = ps.back().avatar();
+    Leave l;
+    l.client(client);
+    l.participant(ps.back().id());
+    h.apply(l);
+    return avatar;
+  };
+  for (int k = 0; k < 256; ++k) EXPECT_EQ(visit("v" + std::to_string(k)), 16 + k);
+  (void)h.take_events();
+  EXPECT_EQ(visit("late"), -1);
+  const auto rejected = of_kind(h.take_events(), EventKind::EVENT_REJECTED);
+  ASSERT_EQ(rejected.size(), 1u);
+  EXPECT_NE(rejected[0].detail().find("256 avatars are in this run or left it in the last 10 s"), std::string::npos);
+  for (int k = 0; k < 200; ++k) h.step();
+  EXPECT_EQ(visit("late"), 16);
+  // 1,000 more visits, one a tick: the crowd never grows past the scene and 256 avatar slots.
+  for (int k = 0; k < 1000; ++k) {
+    EXPECT_GE(visit("w" + std::to_string(k)), 16);
+    h.step();
+  }
+  EXPECT_EQ(h.sim().crowd().size(), 16u + 256u);
+  EXPECT_TRUE(of_kind(h.take_events(), EventKind::EVENT_REJECTED).empty());
+}
+
 // Paused, the session does not step; STEP N then steps exactly N ticks; RESUME runs on; STOP ends
 // it and later inputs are refused.
 TEST(SessionHost, PauseStepResumeStop) {
