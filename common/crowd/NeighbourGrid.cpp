@@ -15,19 +15,30 @@ std::pair<std::int64_t, std::int64_t> NeighbourGrid::cell_of(const Vec2& p) cons
   return {static_cast<std::int64_t>(std::floor(q.x())), static_cast<std::int64_t>(std::floor(q.y()))};
 }
 
-void NeighbourGrid::rebuild(std::span<const Vec2> positions, std::span<const std::uint8_t> include) {
+void NeighbourGrid::rebuild(std::span<const Vec2> positions, std::span<const std::uint8_t> include,
+                            std::span<const std::uint16_t> decks) {
+  if (!decks.empty() && decks.size() != positions.size())
+    throw std::invalid_argument("NeighbourGrid: one deck per position, or none");
+  auto deck_of = [&](std::size_t i) -> std::uint16_t { return decks.empty() ? 0 : decks[i]; };
   Vec2 lo = Vec2::Constant(0.0), hi = Vec2::Constant(0.0);
   bool any = false;
+  std::fill(layer_of_deck_.begin(), layer_of_deck_.end(), -1);
   for (std::size_t i = 0; i < positions.size(); ++i) {
     if (!include[i]) continue;
     lo = any ? lo.cwiseMin(positions[i]) : positions[i];
     hi = any ? hi.cwiseMax(positions[i]) : positions[i];
     any = true;
+    const std::uint16_t d = deck_of(i);
+    if (d >= layer_of_deck_.size()) layer_of_deck_.resize(static_cast<std::size_t>(d) + 1, -1);
+    layer_of_deck_[d] = 0;
   }
+  std::int32_t layers = 0;  // in increasing deck id
+  for (auto& l : layer_of_deck_)
+    if (l == 0) l = layers++;
   origin_ = lo;
   nx_ = any ? static_cast<std::int64_t>(std::floor((hi.x() - lo.x()) / cell_size_)) + 1 : 0;
   ny_ = any ? static_cast<std::int64_t>(std::floor((hi.y() - lo.y()) / cell_size_)) + 1 : 0;
-  const auto cells = static_cast<std::size_t>(nx_ * ny_);
+  const auto cells = static_cast<std::size_t>(nx_ * ny_ * layers);
 
   // Counting sort by cell: stable, so each cell lists its agents in increasing index.
   cell_start_.assign(cells + 1, 0);
@@ -36,7 +47,7 @@ void NeighbourGrid::rebuild(std::span<const Vec2> positions, std::span<const std
   for (std::size_t i = 0; i < positions.size(); ++i) {
     if (!include[i]) continue;
     const auto [cx, cy] = cell_of(positions[i]);
-    const auto c = static_cast<std::uint32_t>(cy * nx_ + cx);
+    const auto c = static_cast<std::uint32_t>((layer_of_deck_[deck_of(i)] * ny_ + cy) * nx_ + cx);
     cell_index[i] = c;
     ++cell_start_[c + 1];
   }

@@ -232,8 +232,8 @@ double Simulation::density_factor(std::size_t i) const {
   const double r = density_radius_;
   int n = 0;
   grid_.for_each_within(p, r, [&](std::uint32_t j, const Vec2& pj) {
-    if (j != i && crowd_.deck[j] == crowd_.deck[i] && (pj - p).dot(ahead) >= 0.0) ++n;
-  });
+    if (j != i && (pj - p).dot(ahead) >= 0.0) ++n;
+  }, crowd_.deck[i]);
   const double area = std::numbers::pi * r * r * (ahead.isZero() ? 1.0 : 0.5);
   return sd.factor(static_cast<double>(n) / area);
 }
@@ -273,6 +273,7 @@ void Simulation::step() {
   reorder_for_locality();
   sample_ship_motion();
   start_agents();
+  replan_stuck();
   plan_routes();
   rebuild_neighbours();
   apply_ship_motion_effects();
@@ -290,7 +291,7 @@ void Simulation::step() {
       for (std::size_t i = 0; i < n; ++i) tentative_[i] = crowd_.position[i] + next_velocity_[i] * config_.dt;
       // A grid of its own, over where they are going, with cells one contact distance wide: a
       // query looks at about 3 m^2 instead of the behaviours' larger neighbourhood.
-      body_grid_.rebuild(tentative_, on_deck_);
+      body_grid_.rebuild(tentative_, on_deck_, crowd_.deck);
       pushed_ = 0;
       pool_.parallel_for(n, [this](std::size_t b, std::size_t e) { keep_bodies_apart(b, e); });
       std::swap(next_velocity_, apart_velocity_);
@@ -336,6 +337,38 @@ void Simulation::start_agents() {
     }
 }
 
+bool Simulation::alone(std::size_t i) const {
+  bool someone = false;
+  grid_.for_each_within(crowd_.position[i], config_.stuck_alone_radius, [&](std::uint32_t j, const Vec2&) {
+    someone = someone || j != i;
+  }, crowd_.deck[i]);
+  return !someone;
+}
+
+void Simulation::replan_stuck() {
+  if (!navigation_ || !(config_.stuck_interval > 0.0)) return;
+  const auto every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(config_.stuck_interval / config_.dt)));
+  if (tick_ % every != 0) return;
+  const Vec2 none = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  stuck_check_.resize(slot_of_.size(), none);
+  for (std::size_t i = 0; i < crowd_.size(); ++i) {
+    const std::uint32_t id = crowd_.id[i];
+    const bool walking = crowd_.status[i] == AgentStatus::Moving && crowd_.role[i] != AgentRole::Avatar &&
+                         crowd_.on_stair[i] == kNoStair && !crowd_.needs_plan[i] && !crowd_.path[i].empty();
+    if (!walking) {
+      stuck_check_[id] = none;
+      continue;
+    }
+    // NaN compares false: a walker seen for the first time is only noted. The grid is the last
+    // tick's, as everything this step reads.
+    if ((crowd_.position[i] - stuck_check_[id]).norm() < config_.stuck_distance && alone(i)) {
+      crowd_.needs_plan[i] = 1;
+      next_plan_time_[i] = 0.0;
+    }
+    stuck_check_[id] = crowd_.position[i];
+  }
+}
+
 void Simulation::plan_routes() {
   const double t = time();
   for (std::size_t i = 0; i < crowd_.size(); ++i) {
@@ -368,7 +401,7 @@ void Simulation::rebuild_neighbours() {
   for (std::size_t i = 0; i < crowd_.size(); ++i)
     on_deck_[i] = crowd_.status[i] != AgentStatus::Arrived && crowd_.status[i] != AgentStatus::Removed &&
                   crowd_.on_stair[i] == kNoStair;
-  grid_.rebuild(crowd_.position, on_deck_);
+  grid_.rebuild(crowd_.position, on_deck_, crowd_.deck);
 }
 
 void Simulation::apply_ship_motion_effects() {
@@ -580,7 +613,7 @@ void Simulation::keep_bodies_apart(std::size_t begin, std::size_t end) {
     const Vec2 right = Vec2(vi.y(), -vi.x()).normalized();  // zero if it stands
     Vec2 shift = Vec2::Zero();
     body_grid_.for_each_within(pi, contact, [&](std::uint32_t j, const Vec2& pj) {
-      if (j == i || crowd_.deck[j] != deck) return;
+      if (j == i) return;
       const Vec2 away = pi - pj;
       const double d = away.norm();
       if (d >= contact) return;
@@ -590,7 +623,7 @@ void Simulation::keep_bodies_apart(std::size_t begin, std::size_t end) {
       // pushed straight back, they would stand nose to nose for good (IMO test 8, counterflow).
       if (walks_[j] && vi.dot(crowd_.velocity[j]) < 0.0 && dir.dot(vi) < 0.0) dir += 0.5 * right;
       shift += dir * ((contact - d) * (walks_[j] ? 0.5 : 1.0));
-    });
+    }, deck);
     if (shift.isZero()) continue;
     Vec2 v = next_velocity_[i] + shift / dt;
     if (const double s = v.norm(); s > crowd_.max_speed[i]) v *= crowd_.max_speed[i] / s;

@@ -29,6 +29,13 @@ struct SimulationConfig {
   std::map<std::uint16_t, double> deck_height;  ///< m of each deck above P (z of the feet); 0 if absent
   double route_reach{0.6};        ///< m: a route corner this close counts as passed
   double replan_interval{1.0};    ///< s between tries for an agent that has no route
+  /// A walker that moved less than `stuck_distance` m over the last `stuck_interval` s with nobody
+  /// within `stuck_alone_radius` m of it plans its route again from where it is (pushed off its
+  /// route behind a door's jamb, it would otherwise press on the wall for good). One held up by
+  /// others is waiting, not lost: it keeps its route. 0: never.
+  double stuck_interval{5.0};
+  double stuck_distance{0.2};
+  double stuck_alone_radius{1.0};
   double crew_wait_distance{3.0}; ///< m: a guiding crew member slows when a follower is farther, stops at twice it
   bool alarm_at_start{true};      ///< else agents wait for sound_alarm()
   /// m: people are discs of this radius that do not overlap (a walker whose step would enter
@@ -130,6 +137,9 @@ class Simulation {
   void reorder_for_locality();
   void sample_ship_motion();
   void start_agents();
+  void replan_stuck();
+  /// Nobody else within stuck_alone_radius of agent i on its deck (in the last tick's grid).
+  [[nodiscard]] bool alone(std::size_t i) const;
   void plan_routes();
   void rebuild_neighbours();
   void apply_ship_motion_effects();
@@ -181,6 +191,7 @@ class Simulation {
   std::vector<std::uint64_t> next_rng_state_;
   std::vector<std::vector<std::uint32_t>> followers_;  // by id, of ids
   std::vector<std::uint32_t> slot_of_;                 // by id
+  std::vector<Vec2> stuck_check_;                      // by id: where it was at the last check (NaN: not walking)
   std::vector<AvatarCommand> avatar_command_;          // by id (unused for the others)
   std::map<std::uint32_t, std::uint64_t> removed_at_;  // avatar id -> the tick it left at
   std::size_t avatars_{0};                             // slots held by avatars

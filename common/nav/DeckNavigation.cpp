@@ -1,5 +1,7 @@
 #include "common/nav/DeckNavigation.hpp"
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace velos::nav {
@@ -53,6 +55,8 @@ std::optional<std::vector<Vec2>> DeckNavigation::plan(std::uint16_t deck, const 
 }
 
 namespace {
+constexpr double kUnreachable = std::numeric_limits<double>::infinity();
+
 double route_length(const std::vector<Vec2>& corners) {
   double l = 0.0;
   for (std::size_t k = 1; k < corners.size(); ++k) l += (corners[k] - corners[k - 1]).norm();
@@ -60,26 +64,75 @@ double route_length(const std::vector<Vec2>& corners) {
 }
 }  // namespace
 
+std::uint16_t DeckNavigation::end_deck(std::size_t end) const {
+  const Stair& s = topology_.stairs[end / 2];
+  return end % 2 ? s.upper_deck : s.lower_deck;
+}
+
+const Vec2& DeckNavigation::end_at(std::size_t end) const {
+  const Stair& s = topology_.stairs[end / 2];
+  return end % 2 ? s.upper : s.lower;
+}
+
+double DeckNavigation::walk_between(std::size_t a, std::size_t b) const {
+  const auto key = std::minmax(a, b);
+  {
+    std::lock_guard lock(cache_mutex_);
+    if (auto it = walks_.find(key); it != walks_.end()) return it->second;
+  }
+  const auto route = plan(end_deck(a), end_at(a), end_at(b));
+  const double l = route ? route_length(*route) : kUnreachable;
+  std::lock_guard lock(cache_mutex_);
+  walks_[key] = l;
+  return l;
+}
+
+std::vector<double> DeckNavigation::lengths_to_goal(std::uint16_t goal_deck, const Vec2& goal) const {
+  const auto key = std::make_tuple(goal_deck, goal.x(), goal.y());
+  {
+    std::lock_guard lock(cache_mutex_);
+    if (auto it = to_goal_.find(key); it != to_goal_.end()) return it->second;
+  }
+  // Bellman-Ford over the landings (a few dozen): from a landing, either walk to the goal on its
+  // deck, or walk to a landing of another stair on that deck, take it, and go on from its far end.
+  const std::size_t ends = 2 * topology_.stairs.size();
+  std::vector<double> to_goal(ends, kUnreachable);
+  for (std::size_t e = 0; e < ends; ++e)
+    if (end_deck(e) == goal_deck)
+      if (const auto route = plan(goal_deck, end_at(e), goal)) to_goal[e] = route_length(*route);
+  for (std::size_t pass = 0; pass < ends; ++pass) {
+    bool changed = false;
+    for (std::size_t e = 0; e < ends; ++e)
+      for (std::size_t g = 0; g < ends; ++g) {
+        if (end_deck(g) != end_deck(e) || to_goal[g ^ 1] == kUnreachable) continue;
+        const double walk = g == e ? 0.0 : walk_between(e, g);
+        const double l = walk + topology_.stairs[g / 2].length + to_goal[g ^ 1];
+        if (l < to_goal[e]) {
+          to_goal[e] = l;
+          changed = true;
+        }
+      }
+    if (!changed) break;
+  }
+  std::lock_guard lock(cache_mutex_);
+  to_goal_[key] = to_goal;
+  return to_goal;
+}
+
 std::optional<crowd::RouteLeg> DeckNavigation::plan_leg(std::uint16_t deck, const Vec2& from, std::uint16_t goal_deck,
                                                         const Vec2& goal) const {
   if (deck == goal_deck) return crowd::Navigation::plan_leg(deck, from, goal_deck, goal);
+  const std::vector<double> to_goal = lengths_to_goal(goal_deck, goal);
   std::optional<crowd::RouteLeg> best;
-  double best_cost = 0.0;
-  for (std::size_t k = 0; k < topology_.stairs.size(); ++k) {
-    const auto walk = walk_stair(static_cast<std::int32_t>(k), deck);
-    if (!walk) continue;
-    auto to_landing = plan(deck, from, walk->from);
+  double best_length = 0.0;
+  for (std::size_t g = 0; g < to_goal.size(); ++g) {
+    if (end_deck(g) != deck || to_goal[g ^ 1] == kUnreachable) continue;
+    auto to_landing = plan(deck, from, end_at(g));
     if (!to_landing) continue;
-    double rest = (goal - walk->to).norm();
-    if (walk->to_deck == goal_deck) {
-      const auto after = plan(goal_deck, walk->to, goal);
-      if (!after) continue;
-      rest = route_length(*after);
-    }
-    const double cost = route_length(*to_landing) + walk->length + rest;
-    if (!best || cost < best_cost) {
-      best = crowd::RouteLeg{std::move(*to_landing), static_cast<std::int32_t>(k)};
-      best_cost = cost;
+    const double l = route_length(*to_landing) + topology_.stairs[g / 2].length + to_goal[g ^ 1];
+    if (!best || l < best_length) {  // ties: the lower stair index (deterministic)
+      best = crowd::RouteLeg{std::move(*to_landing), static_cast<std::int32_t>(g / 2)};
+      best_length = l;
     }
   }
   return best;
@@ -103,6 +156,11 @@ bool DeckNavigation::set_door_open(const std::string& name, bool open) {
     if (door.name != name) continue;
     if (door.open == open) return false;
     door.open = open;
+    {
+      std::lock_guard lock(cache_mutex_);
+      walks_.clear();
+      to_goal_.clear();
+    }
     for (auto& d : decks_)
       if (d.id == door.deck) {
         d.navmesh.set_door_open(name, open);

@@ -2,8 +2,10 @@
 /// The crowd's Navigation over real decks: a Recast/Detour navigation mesh and a wall distance
 /// field per deck, with the doors of the topology opening and closing both.
 #include <map>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "common/crowd/Navigation.hpp"
@@ -37,10 +39,11 @@ class DeckNavigation final : public crowd::Navigation {
   [[nodiscard]] std::optional<std::vector<Vec2>> plan(std::uint16_t deck, const Vec2& from,
                                                       const Vec2& to) const override;
   [[nodiscard]] const DistanceField* walls(std::uint16_t deck) const override;
-  /// Across decks: of the stairs from this deck, the one that minimises the route length to its
-  /// landing, plus the stair, plus the route from its other landing to the goal (when that is the
-  /// goal's deck; otherwise the straight distance, a lower bound). One stair at a time: the agent
-  /// plans again when it steps off.
+  /// Across decks: the first leg of the shortest route over the decks and stairs, to the landing
+  /// of its first stair. Its length is the route to that landing, plus the stairs' lengths, plus
+  /// the walks on each deck between one stair's landing and the next (routes on the navigation
+  /// mesh), plus the route on the goal's deck to the goal. One stair at a time: the agent plans
+  /// again when it steps off.
   [[nodiscard]] std::optional<crowd::RouteLeg> plan_leg(std::uint16_t deck, const Vec2& from, std::uint16_t goal_deck,
                                                         const Vec2& goal) const override;
   [[nodiscard]] std::optional<crowd::StairWalk> walk_stair(std::int32_t stair, std::uint16_t from_deck) const override;
@@ -60,8 +63,21 @@ class DeckNavigation final : public crowd::Navigation {
 
  private:
   const DeckGeometry* find(std::uint16_t deck) const;
+  /// A stair's landing: end 2k is stair k's lower landing, 2k + 1 its upper one.
+  [[nodiscard]] std::uint16_t end_deck(std::size_t end) const;
+  [[nodiscard]] const Vec2& end_at(std::size_t end) const;
+  /// The route length between two landings on one deck (infinite if none), kept until a door moves.
+  [[nodiscard]] double walk_between(std::size_t a, std::size_t b) const;
+  /// For every landing, the length of the shortest way from it to `goal` over decks and stairs
+  /// (infinite if none), kept per goal until a door moves.
+  [[nodiscard]] std::vector<double> lengths_to_goal(std::uint16_t goal_deck, const Vec2& goal) const;
+
   std::vector<DeckGeometry> decks_;
   Topology topology_;
+  // Caches of route lengths (plan_leg is called for thousands of agents with a few goals).
+  mutable std::mutex cache_mutex_;
+  mutable std::map<std::pair<std::size_t, std::size_t>, double> walks_;
+  mutable std::map<std::tuple<std::uint16_t, double, double>, std::vector<double>> to_goal_;
 };
 
 }  // namespace velos::nav

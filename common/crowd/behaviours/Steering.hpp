@@ -44,7 +44,7 @@ struct Neighbours {
   std::span<const Vec2> velocities;
   std::span<const std::uint16_t> decks;
   std::span<const std::uint32_t> groups;
-  const NeighbourGrid& grid;
+  const NeighbourGrid& grid;  ///< built with `decks` (Simulation::rebuild_neighbours)
   /// Where each is going: its next route corner (m; its position when it has none). People see
   /// which way others face, not only how they move; empty: a second ahead at its velocity.
   std::span<const Vec2> corners{};
@@ -57,9 +57,9 @@ struct Neighbours {
     grid.for_each_in_box(
         lo, hi,
         [&](std::uint32_t j, const Vec2& pj) {
-          if (j != a.index && decks[j] == a.deck) visit(j, pj);
+          if (j != a.index) visit(j, pj);
         },
-        wanted);
+        wanted, a.deck);
   }
 
   [[nodiscard]] Vec2 corner(std::uint32_t j) const { return j < corners.size() ? corners[j] : Vec2(positions[j] + velocities[j]); }
@@ -68,8 +68,8 @@ struct Neighbours {
   template <typename Visit>
   void for_each_near(const AgentView& a, double radius, Visit&& visit) const {
     grid.for_each_within(a.position, radius, [&](std::uint32_t j, const Vec2& pj) {
-      if (j != a.index && decks[j] == a.deck) visit(j, pj);
-    });
+      if (j != a.index) visit(j, pj);
+    }, a.deck);
   }
 };
 

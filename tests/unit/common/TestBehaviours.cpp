@@ -58,7 +58,7 @@ struct Scene {
     on.push_back(1);
   }
   Neighbours view() {
-    grid.rebuild(p, on);
+    grid.rebuild(p, on, deck);
     return Neighbours{p, v, deck, group, grid};
   }
 };

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "common/crowd/NeighbourGrid.hpp"
@@ -81,4 +83,51 @@ TEST(NeighbourGrid, EmptyAndQueriesOutsideTheGrid) {
   int n = 0;
   grid.for_each_within(Vec2(100, 100), 1.0, [&](std::uint32_t, const Vec2&) { ++n; });
   EXPECT_EQ(n, 0);
+}
+
+// Several decks over the same x, y (decks 2, 3 and 7, none on the others): a query on one deck
+// visits exactly that deck's agents, in the order a one-layer grid visits them once filtered by
+// deck (the step's results do not change with the layers), and order() lists them deck by deck.
+TEST(NeighbourGrid, DeckLayersVisitOnlyTheirDeckInTheSameOrder) {
+  velos::SplitMix64 rng(11);
+  std::vector<Vec2> p(600);
+  std::vector<std::uint16_t> deck(p.size());
+  std::vector<std::uint8_t> include(p.size());
+  const std::uint16_t decks[] = {2, 3, 7};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p[i] = Vec2(rng.uniform(-20, 20), rng.uniform(-5, 5));
+    deck[i] = decks[rng.next() % 3];
+    include[i] = rng.uniform() < 0.9;
+  }
+  velos::crowd::NeighbourGrid layered(1.5), flat(1.5);
+  layered.rebuild(p, include, deck);
+  flat.rebuild(p, include);
+  for (std::size_t i = 0; i < p.size(); i += 5) {
+    for (const double r : {1.2, 4.0}) {
+      std::vector<std::uint32_t> got, want;
+      layered.for_each_within(p[i], r, [&](std::uint32_t j, const Vec2& pj) {
+        EXPECT_EQ(pj, p[j]);
+        got.push_back(j);
+      }, deck[i]);
+      flat.for_each_within(p[i], r, [&](std::uint32_t j, const Vec2&) {
+        if (deck[j] == deck[i]) want.push_back(j);
+      });
+      ASSERT_EQ(got, want) << "agent " << i << " radius " << r;
+    }
+    const Vec2 lo = p[i] - Vec2(1.0, 2.5), hi = p[i] + Vec2(3.0, 0.5);
+    std::vector<std::uint32_t> got, want;
+    layered.for_each_in_box(lo, hi, [&](std::uint32_t j, const Vec2&) { got.push_back(j); }, 0xff, deck[i]);
+    flat.for_each_in_box(lo, hi, [&](std::uint32_t j, const Vec2&) {
+      if (deck[j] == deck[i]) want.push_back(j);
+    });
+    ASSERT_EQ(got, want) << "box of agent " << i;
+  }
+  int on_empty_deck = 0;
+  layered.for_each_within(p[0], 100.0, [&](std::uint32_t, const Vec2&) { ++on_empty_deck; }, 5);
+  layered.for_each_within(p[0], 100.0, [&](std::uint32_t, const Vec2&) { ++on_empty_deck; }, 900);
+  EXPECT_EQ(on_empty_deck, 0);
+  const auto order = layered.order();
+  EXPECT_EQ(order.size(), static_cast<std::size_t>(std::count(include.begin(), include.end(), 1)));
+  for (std::size_t k = 1; k < order.size(); ++k) EXPECT_LE(deck[order[k - 1]], deck[order[k]]);
+  EXPECT_THROW(layered.rebuild(p, include, std::span<const std::uint16_t>(deck).first(10)), std::invalid_argument);
 }
