@@ -121,6 +121,12 @@ add_test(NAME integration.large_deck.GeneratedSceneRuns
           ${CMAKE_CURRENT_BINARY_DIR}/large-deck $<TARGET_FILE:velos-vs-detour>)
 set_tests_properties(integration.large_deck.GeneratedSceneRuns PROPERTIES LABELS integration TIMEOUT 120)
 
+# The whole-ship scene (tools/make-ropax-full.py): what its generator writes, and it runs.
+add_test(NAME integration.ropax_full.GeneratedSceneRunsEveryoneArrives
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/TestRopaxFull.sh $<TARGET_FILE:velos-sim> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/ropax-full)
+set_tests_properties(integration.ropax_full.GeneratedSceneRunsEveryoneArrives PROPERTIES LABELS integration TIMEOUT 300)
+
 # Batches on Slurm: a real single-node Slurm (munged, slurmctld, slurmd) started in the test's own
 # folder on loopback ports, a sharded batch submitted through tools/slurm/submit-batch.sh, its
 # merge compared with a local batch byte for byte (docs/slurm.md). Skipped where Slurm cannot start.

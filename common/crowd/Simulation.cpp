@@ -28,6 +28,7 @@
 #include "common/crowd/behaviours/Seek.hpp"
 #include "common/crowd/behaviours/Separation.hpp"
 #include "common/crowd/behaviours/Wander.hpp"
+#include "common/math/Angle.hpp"
 #include "common/math/Random.hpp"
 #include "common/ship/Tipping.hpp"
 
@@ -559,7 +560,7 @@ void Simulation::compute_next_velocities(std::size_t begin, std::size_t end) {
           SplitMix64 rng(crowd_.rng_state[i]);
           const double step = (2.0 * rng.uniform() - 1.0) * std::sqrt(3.0 * dt) * p.jitter;
           next_rng_state_[i] = rng.state();
-          next_wander_angle_[i] = std::remainder(crowd_.wander_angle[i] + step, 2.0 * std::numbers::pi);
+          next_wander_angle_[i] = wrap_angle(crowd_.wander_angle[i] + step);
           f += b.weight * mod.wander_weight *
                steer_for_wander(a, next_wander_angle_[i], p.radius * mod.wander_radius, p.distance * mod.wander_distance);
           break;

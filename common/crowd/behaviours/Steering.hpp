@@ -88,15 +88,18 @@ inline std::uint8_t facing_sector(const Vec2& d) {
   return static_cast<std::uint8_t>(1u << s);
 }
 
-/// The sectors within `half_angle` (rad) of direction `d` (a superset: every sector that overlaps).
+/// The sectors within `half_angle` (rad) of direction `d` (a superset: every sector that overlaps):
+/// those whose centre (s pi/4) is within half_angle + pi/8 of d's angle, found as the range of
+/// sector indices over that interval (with a hair of margin, so never one fewer).
 inline std::uint8_t sectors_within(const Vec2& d, double half_angle) {
-  std::uint8_t m = 0;
+  constexpr double kSector = std::numbers::pi / 4.0;
   const double a = std::atan2(d.y(), d.x());
-  for (int s = 0; s < 8; ++s) {
-    const double centre = s * (std::numbers::pi / 4.0);
-    const double diff = std::abs(std::remainder(centre - a, 2.0 * std::numbers::pi));
-    if (diff <= half_angle + std::numbers::pi / 8.0) m = static_cast<std::uint8_t>(m | (1u << s));
-  }
+  const double w = half_angle + std::numbers::pi / 8.0 + 1e-9;
+  const auto k0 = static_cast<long>(std::ceil((a - w) / kSector));
+  const auto k1 = static_cast<long>(std::floor((a + w) / kSector));
+  if (k1 - k0 >= 7) return 0xff;
+  std::uint8_t m = 0;
+  for (long k = k0; k <= k1; ++k) m = static_cast<std::uint8_t>(m | (1u << (((k % 8) + 8) % 8)));
   return m;
 }
 

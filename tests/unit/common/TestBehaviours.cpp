@@ -2,6 +2,12 @@
 // situation where the right answer is known.
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <numbers>
+
+#include "common/math/Angle.hpp"
+#include "common/math/Random.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -301,4 +307,38 @@ TEST(PathFollowing, ChasesAPointAheadAlongTheRoute) {
   EXPECT_EQ(advance_route(r, {9.7, 0.1}, 0.6), 2u);
   EXPECT_EQ(advance_route(r, {5, 0.1}, 0.6), 1u);
   EXPECT_EQ(advance_route(r, {10.5, 0.0}, 0.1), 2u);  // ran past the end of its leg
+}
+
+// wrap_angle is std::remainder(x, 2 pi) bit for bit, at the ties and across +-3 pi.
+TEST(Angle, WrapAngleIsRemainderBitForBit) {
+  velos::SplitMix64 rng(3);
+  std::vector<double> xs = {0.0, -0.0, std::numbers::pi, -std::numbers::pi, std::nextafter(std::numbers::pi, 4.0),
+                            std::nextafter(-std::numbers::pi, -4.0), 3.0 * std::numbers::pi, -3.0 * std::numbers::pi, 1e9};
+  for (int k = 0; k < 100000; ++k) xs.push_back(rng.uniform(-10.0, 10.0));
+  for (double x : xs) {
+    const double a = velos::wrap_angle(x), b = std::remainder(x, 2.0 * std::numbers::pi);
+    ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << x;
+  }
+}
+
+// sectors_within holds every sector whose centre is within half_angle + pi/8 of the direction
+// (the cells Collision Avoidance must not skip), as the loop over the 8 sectors found them.
+TEST(Steering, SectorsWithinHoldsEverySectorTheLoopFound) {
+  velos::SplitMix64 rng(5);
+  for (int k = 0; k < 20000; ++k) {
+    const double angle = rng.uniform(-4.0, 4.0), half = rng.uniform(0.0, 3.5);
+    const Vec2 d(std::cos(angle), std::sin(angle));
+    std::uint8_t loop = 0;
+    const double a = std::atan2(d.y(), d.x());
+    for (int s = 0; s < 8; ++s) {
+      const double diff = std::abs(std::remainder(s * (std::numbers::pi / 4.0) - a, 2.0 * std::numbers::pi));
+      if (diff <= half + std::numbers::pi / 8.0) loop = static_cast<std::uint8_t>(loop | (1u << s));
+    }
+    const std::uint8_t fast = sectors_within(d, half);
+    ASSERT_EQ(fast & loop, loop) << "angle " << angle << " half " << half;
+    // At most the sectors within a hair more.
+    for (int s = 0; s < 8; ++s)
+      if ((fast >> s) & 1)
+        ASSERT_LE(std::abs(std::remainder(s * (std::numbers::pi / 4.0) - a, 2.0 * std::numbers::pi)), half + std::numbers::pi / 8.0 + 1e-6);
+  }
 }

@@ -105,3 +105,31 @@ TEST(ImoStairs, RouteAcrossDecksTakesTheStair) {
   EXPECT_GT(sim.crowd().arrival_time[0], ideal - 0.5);
   EXPECT_LT(sim.crowd().arrival_time[0], ideal + 3.0);
 }
+
+// Across decks the route is the shortest over the stairs, not the stair that looks best one deck
+// ahead. Decks 1, 2 and 3 (each 20 m x 4 m); stair 0 joins 1 and 2 ((2, 2) below, (17, 2) above),
+// stair 1 joins 2 and 3 ((3, 2) below, (10, 2) above), both 5 m. From (15, 2) on deck 2 to (2, 2)
+// on deck 3: going down stair 0 lands right under the goal (2 m + 5 m, and 0 m in a straight line
+// to it), but from deck 1 the only way on is back up; the way up stair 1 is 12 + 5 + 8 = 25 m.
+TEST(ImoStairs, RoutesAcrossDecksTakeTheShortestWayOverTheStairs) {
+  const auto dir = velos::test::fresh_dir("stair-graph");
+  nav::Topology topo;
+  topo.stairs.push_back({"down", 1, 2, {2, 2}, {17, 2}, 5.0, 1.2});
+  topo.stairs.push_back({"up", 2, 3, {3, 2}, {10, 2}, 5.0, 1.2});
+  std::vector<nav::DeckGeometry> decks;
+  for (std::uint16_t d = 1; d <= 3; ++d) {
+    const double z = 3.0 * (d - 1);
+    decks.push_back(nav::build_deck(d, z, nav::load_mesh(floor_obj(dir, "d" + std::to_string(d) + ".obj", z)), nav::NavMeshParams{}, {}));
+  }
+  const nav::DeckNavigation nav(std::move(decks), topo);
+  const auto from_2 = nav.plan_leg(2, {15, 2}, 3, {2, 2});
+  ASSERT_TRUE(from_2.has_value());
+  EXPECT_EQ(from_2->stair, 1);
+  EXPECT_NEAR((from_2->corners.back() - Vec2(3, 2)).norm(), 0.0, 1e-6);
+  // From deck 1 the way is two stairs: up stair 0, then stair 1.
+  const auto from_1 = nav.plan_leg(1, {5, 2}, 3, {2, 2});
+  ASSERT_TRUE(from_1.has_value());
+  EXPECT_EQ(from_1->stair, 0);
+  // No way to a deck no stair reaches.
+  EXPECT_FALSE(nav.plan_leg(1, {5, 2}, 4, {2, 2}).has_value());
+}
