@@ -17,6 +17,12 @@ void apply(const TopicQos& t, Qos& q) {
   q.resource_limits().max_instances = t.instances;
   q.resource_limits().max_samples_per_instance = t.depth;
   q.resource_limits().max_samples = t.instances * t.depth;
+  // No data sharing: Fast DDS turns it on by itself for bounded types (ShipState) between
+  // processes of one host, whatever the transport, and a reader then locks a mutex in the
+  // writer's shared segment. A writer killed while holding it (a server's SIGKILL) makes the
+  // reader's next lock throw an uncaught boost::interprocess exception, which ends the client
+  // (seen under AddressSanitizer in ResumeSession). Our transports carry the data instead.
+  q.data_sharing().off();
 }
 
 }  // namespace

@@ -27,3 +27,12 @@ TEST(TopicQos, KeyedReadersHoldTheSameBoundOfClients) {
   EXPECT_EQ(reader_qos(kHeartbeatQos).resource_limits().max_instances, kInputReaderQos.instances);
   EXPECT_EQ(reader_qos(kInputReaderQos).resource_limits().max_instances, 256);
 }
+
+// No topic shares a writer's memory with its readers (a killed writer would leave its lock held
+// and end the readers' processes): every writer and reader has data sharing off.
+TEST(TopicQos, NoDataSharingSoAKilledWriterCannotTakeItsReadersDown) {
+  for (const TopicQos& t : {kSessionQos, kStreamQos, kEventsQos, kRecorderQos, kHeartbeatQos, kInputReaderQos, kInputWriterQos}) {
+    EXPECT_EQ(writer_qos(t).data_sharing().kind(), eprosima::fastdds::dds::OFF);
+    EXPECT_EQ(reader_qos(t).data_sharing().kind(), eprosima::fastdds::dds::OFF);
+  }
+}
