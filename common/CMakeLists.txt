@@ -12,8 +12,10 @@ target_sources(velos_common PRIVATE
   crowd/TiltedWalking.cpp
   crowd/Simulation.cpp
   crowd/WorkerPool.cpp
+  hazard/HazardTimeline.cpp
   nav/DeckNavigation.cpp
   nav/Polygon.cpp
+  scene/HazardPlayer.cpp
   scene/Populate.cpp
   scene/ScenarioRun.cpp
   scene/World.cpp

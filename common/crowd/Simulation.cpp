@@ -269,7 +269,8 @@ void Simulation::topology_changed() {
 }
 
 void Simulation::step() {
-  events_.clear();
+  events_.swap(pending_events_);
+  pending_events_.clear();
   reorder_for_locality();
   sample_ship_motion();
   start_agents();
@@ -277,6 +278,7 @@ void Simulation::step() {
   plan_routes();
   rebuild_neighbours();
   apply_ship_motion_effects();
+  apply_speed_zones();
   guide_groups();
   update_corners();
   if (config_.body_radius > 0.0) prepare_body_candidates();
@@ -386,6 +388,17 @@ void Simulation::rebuild_neighbours() {
     on_deck_[i] = crowd_.status[i] != AgentStatus::Arrived && crowd_.status[i] != AgentStatus::Removed &&
                   crowd_.on_stair[i] == kNoStair;
   grid_.rebuild(crowd_.position, on_deck_, crowd_.deck);
+}
+
+void Simulation::apply_speed_zones() {
+  if (speed_zones_.empty()) return;
+  for (std::size_t i = 0; i < crowd_.size(); ++i) {
+    if (crowd_.on_stair[i] != kNoStair || crowd_.role[i] == AgentRole::Avatar) continue;
+    const Vec2& p = crowd_.position[i];
+    for (const SpeedZone& z : speed_zones_)
+      if (z.deck == crowd_.deck[i] && (p.array() >= z.min.array()).all() && (p.array() <= z.max.array()).all())
+        speed_factor_[i] *= z.factor;
+  }
 }
 
 void Simulation::apply_ship_motion_effects() {

@@ -61,7 +61,17 @@ struct SimulationConfig {
   double avatar_reuse_after{10.0};
 };
 
-enum class EventKind : std::uint8_t { Started, Arrived, MiiStarted, MiiEnded, NoRoute };
+/// Rerouted: sent to another target because a hazard cut the route to its own (scene::HazardPlayer);
+/// CutOff: a hazard left it no reachable target.
+enum class EventKind : std::uint8_t { Started, Arrived, MiiStarted, MiiEnded, NoRoute, Rerouted, CutOff };
+
+/// A box on a deck where walkers go slower (a hazard: smoke, a slowed passage): their speed limit
+/// is multiplied by `factor` after the ship's motion effects.
+struct SpeedZone {
+  std::uint16_t deck{0};
+  Vec2 min{Vec2::Zero()}, max{Vec2::Zero()};  ///< m, ship frame
+  double factor{1.0};                         ///< (0, 1]
+};
 
 /// What moves an avatar: a desired velocity (m/s), or a target it walks straight to (m).
 struct AvatarCommand {
@@ -96,6 +106,11 @@ class Simulation {
   void set_navigation(const Navigation* navigation);
   /// The ship's motion from now on (a new sea state or heading), read from the current time.
   void set_motion(std::shared_ptr<const ship::MotionSource> motion);
+  /// The zones that slow walkers from the next tick on (replacing the last set).
+  void set_speed_zones(std::vector<SpeedZone> zones) { speed_zones_ = std::move(zones); }
+  /// An event about agent `id` that a layer above the step decided between ticks: it is among
+  /// the events of the next step, with that step's tick.
+  void record_event(std::uint32_t id, EventKind kind) { pending_events_.push_back({tick_, id, kind}); }
 
   /// Adds an avatar (spec.role is set to Avatar) standing at spec.position on spec.deck; returns
   /// its id. It moves only by set_avatar_command(), at most at spec.max_speed, and never into a
@@ -130,7 +145,8 @@ class Simulation {
   [[nodiscard]] std::size_t scene_agents() const { return crowd_.size() - avatars_; }
   /// Events of the last tick.
   [[nodiscard]] const std::vector<Event>& events() const { return events_; }
-  /// Per slot, for the last tick: the factor on max_velocity from the ship's motion (0..1).
+  /// Per slot, for the last tick: the factor on max_velocity from the ship's motion and the speed
+  /// zones (0..1).
   [[nodiscard]] const std::vector<double>& speed_factors() const { return speed_factor_; }
 
  private:
@@ -144,6 +160,7 @@ class Simulation {
   void plan_routes();
   void rebuild_neighbours();
   void apply_ship_motion_effects();
+  void apply_speed_zones();
   void guide_groups();
   void compute_next_velocities(std::size_t begin, std::size_t end);
   void keep_bodies_apart(std::size_t begin, std::size_t end);
@@ -181,7 +198,8 @@ class Simulation {
   ship::ShipState ship_;
   NeighbourGrid grid_;
   double density_radius_;    // m: speed_density.radius, at most a grid cell (one query of 3x3 cells)
-  std::vector<Event> events_;
+  std::vector<Event> events_, pending_events_;
+  std::vector<SpeedZone> speed_zones_;
   // Per-tick scratch, one slot per agent.
   std::vector<std::uint8_t> on_deck_;
   std::vector<double> speed_factor_, severity_, guide_factor_;

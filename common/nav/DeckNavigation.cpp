@@ -57,7 +57,7 @@ std::optional<std::vector<Vec2>> DeckNavigation::plan(std::uint16_t deck, const 
 namespace {
 constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 
-double route_length(const std::vector<Vec2>& corners) {
+double corners_length(const std::vector<Vec2>& corners) {
   double l = 0.0;
   for (std::size_t k = 1; k < corners.size(); ++k) l += (corners[k] - corners[k - 1]).norm();
   return l;
@@ -81,7 +81,7 @@ double DeckNavigation::walk_between(std::size_t a, std::size_t b) const {
     if (auto it = walks_.find(key); it != walks_.end()) return it->second;
   }
   const auto route = plan(end_deck(a), end_at(a), end_at(b));
-  const double l = route ? route_length(*route) : kUnreachable;
+  const double l = route ? corners_length(*route) : kUnreachable;
   std::lock_guard lock(cache_mutex_);
   walks_[key] = l;
   return l;
@@ -99,7 +99,7 @@ std::vector<double> DeckNavigation::lengths_to_goal(std::uint16_t goal_deck, con
   std::vector<double> to_goal(ends, kUnreachable);
   for (std::size_t e = 0; e < ends; ++e)
     if (end_deck(e) == goal_deck)
-      if (const auto route = plan(goal_deck, end_at(e), goal)) to_goal[e] = route_length(*route);
+      if (const auto route = plan(goal_deck, end_at(e), goal)) to_goal[e] = corners_length(*route);
   for (std::size_t pass = 0; pass < ends; ++pass) {
     bool changed = false;
     for (std::size_t e = 0; e < ends; ++e)
@@ -121,19 +121,35 @@ std::vector<double> DeckNavigation::lengths_to_goal(std::uint16_t goal_deck, con
 
 std::optional<crowd::RouteLeg> DeckNavigation::plan_leg(std::uint16_t deck, const Vec2& from, std::uint16_t goal_deck,
                                                         const Vec2& goal) const {
-  if (deck == goal_deck) return crowd::Navigation::plan_leg(deck, from, goal_deck, goal);
+  auto best = best_leg(deck, from, goal_deck, goal);
+  if (!best) return std::nullopt;
+  return std::move(best->first);
+}
+
+std::optional<double> DeckNavigation::route_length(std::uint16_t deck, const Vec2& from, std::uint16_t goal_deck,
+                                                   const Vec2& goal) const {
+  const auto best = best_leg(deck, from, goal_deck, goal);
+  if (!best) return std::nullopt;
+  return best->second;
+}
+
+std::optional<std::pair<crowd::RouteLeg, double>> DeckNavigation::best_leg(std::uint16_t deck, const Vec2& from,
+                                                                           std::uint16_t goal_deck, const Vec2& goal) const {
+  if (deck == goal_deck) {
+    auto leg = crowd::Navigation::plan_leg(deck, from, goal_deck, goal);
+    if (!leg) return std::nullopt;
+    const double l = corners_length(leg->corners);
+    return std::pair{std::move(*leg), l};
+  }
   const std::vector<double> to_goal = lengths_to_goal(goal_deck, goal);
-  std::optional<crowd::RouteLeg> best;
-  double best_length = 0.0;
+  std::optional<std::pair<crowd::RouteLeg, double>> best;
   for (std::size_t g = 0; g < to_goal.size(); ++g) {
     if (end_deck(g) != deck || to_goal[g ^ 1] == kUnreachable) continue;
     auto to_landing = plan(deck, from, end_at(g));
     if (!to_landing) continue;
-    const double l = route_length(*to_landing) + topology_.stairs[g / 2].length + to_goal[g ^ 1];
-    if (!best || l < best_length) {  // ties: the lower stair index (deterministic)
-      best = crowd::RouteLeg{std::move(*to_landing), static_cast<std::int32_t>(g / 2)};
-      best_length = l;
-    }
+    const double l = corners_length(*to_landing) + topology_.stairs[g / 2].length + to_goal[g ^ 1];
+    if (!best || l < best->second)  // ties: the lower stair index (deterministic)
+      best = std::pair{crowd::RouteLeg{std::move(*to_landing), static_cast<std::int32_t>(g / 2)}, l};
   }
   return best;
 }

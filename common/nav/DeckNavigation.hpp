@@ -46,6 +46,10 @@ class DeckNavigation final : public crowd::Navigation {
   /// again when it steps off.
   [[nodiscard]] std::optional<crowd::RouteLeg> plan_leg(std::uint16_t deck, const Vec2& from, std::uint16_t goal_deck,
                                                         const Vec2& goal) const override;
+  /// The length of the route plan_leg() would take from `from` to the goal (m, over decks and
+  /// stairs as it says), or nullopt when there is none.
+  [[nodiscard]] std::optional<double> route_length(std::uint16_t deck, const Vec2& from, std::uint16_t goal_deck,
+                                                   const Vec2& goal) const;
   [[nodiscard]] std::optional<crowd::StairWalk> walk_stair(std::int32_t stair, std::uint16_t from_deck) const override;
 
   /// Opens or closes a door of the topology: routes avoid a closed door and its doorway becomes
@@ -63,6 +67,9 @@ class DeckNavigation final : public crowd::Navigation {
 
  private:
   const DeckGeometry* find(std::uint16_t deck) const;
+  /// plan_leg()'s leg and the whole route's length.
+  [[nodiscard]] std::optional<std::pair<crowd::RouteLeg, double>> best_leg(std::uint16_t deck, const Vec2& from,
+                                                                           std::uint16_t goal_deck, const Vec2& goal) const;
   /// A stair's landing: end 2k is stair k's lower landing, 2k + 1 its upper one.
   [[nodiscard]] std::uint16_t end_deck(std::size_t end) const;
   [[nodiscard]] const Vec2& end_at(std::size_t end) const;

@@ -40,11 +40,7 @@ class MindTable {
   std::map<std::pair<std::string, bool>, std::uint16_t> index_;
 };
 
-struct Place {
-  std::uint16_t deck{0};
-  Vec2 centre{Vec2::Zero()};
-  const nav::Area* area{nullptr};
-};
+}  // namespace
 
 Place place_of(const Scene& s, const std::string& name) {
   if (auto it = s.points.find(name); it != s.points.end()) return {it->second.deck, it->second.at, nullptr};
@@ -56,6 +52,8 @@ Place place_of(const Scene& s, const std::string& name) {
     }
   throw std::logic_error("validated scene names an unknown place " + name);
 }
+
+namespace {
 
 Vec2 random_in(const Place& p, double spread, SplitMix64& rng) {
   if (p.area) {

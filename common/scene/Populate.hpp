@@ -9,6 +9,15 @@
 
 namespace velos::scene {
 
+/// A point or an area of the scene: where it is (an area's centre is its vertices' mean).
+struct Place {
+  std::uint16_t deck{0};
+  Vec2 centre{Vec2::Zero()};
+  const nav::Area* area{nullptr};  ///< the area, or null for a point
+};
+/// The place named `name` (a point or an area of a validated scene; std::logic_error if neither).
+Place place_of(const Scene& scene, const std::string& name);
+
 /// The agents of one run and the minds they use.
 struct PopulatedCrowd {
   crowd::Crowd crowd;

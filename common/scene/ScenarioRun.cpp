@@ -24,18 +24,19 @@ Run make_run(const Scene& scene, const World& world, std::uint64_t seed, unsigne
   std::shared_ptr<const ship::MotionSource> motion =
       world.motion ? std::shared_ptr<const ship::MotionSource>(std::make_shared<ship::ShiftedMotion>(world.motion, offset))
                    : std::make_shared<ship::StillWater>();
+  auto hazards = scene.hazards.zones.empty() ? nullptr : std::make_unique<HazardPlayer>(scene, world.navigation.get(), pop.group_names);
   return Run{crowd::Simulation(std::move(pop.crowd), std::move(pop.minds), std::move(motion), config, world.navigation.get()),
-             std::move(pop.group_names), offset};
+             std::move(pop.group_names), offset, std::move(hazards)};
 }
 
 bool run_finished(const Scene& scene, const crowd::Simulation& sim) {
   return sim.all_arrived() || sim.time() >= scene.duration - 0.5 * sim.dt();
 }
 
-void run_to_end(const Scene& scene, crowd::Simulation& sim, const std::function<void(const crowd::Simulation&)>& on_tick) {
-  while (!run_finished(scene, sim)) {
-    sim.step();
-    if (on_tick) on_tick(sim);
+void run_to_end(const Scene& scene, Run& run, const std::function<void(const crowd::Simulation&)>& on_tick) {
+  while (!run_finished(scene, run.sim)) {
+    run.step();
+    if (on_tick) on_tick(run.sim);
   }
 }
 

@@ -3,10 +3,12 @@
 /// everyone has arrived or the scene's duration has passed.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "common/crowd/Simulation.hpp"
+#include "common/scene/HazardPlayer.hpp"
 #include "common/scene/Populate.hpp"
 #include "common/scene/Scene.hpp"
 #include "common/scene/World.hpp"
@@ -17,6 +19,13 @@ struct Run {
   crowd::Simulation sim;
   std::vector<std::string> group_names;  ///< by agent id
   double motion_offset{0.0};             ///< s into the motion record this run starts at
+  std::unique_ptr<HazardPlayer> hazards;  ///< the scene's hazard time table, or null if it has no zones
+
+  /// One tick: the hazard rows due by now, then the step.
+  void step() {
+    if (hazards) hazards->advance(sim);
+    sim.step();
+  }
 };
 
 /// The run of `scene` for seed `seed`, ready to step (t = 0). `threads` for its step.
@@ -25,8 +34,8 @@ Run make_run(const Scene& scene, const World& world, std::uint64_t seed, unsigne
 /// True when a run is over: everyone arrived, or the scene's duration reached.
 bool run_finished(const Scene& scene, const crowd::Simulation& sim);
 
-/// Steps `sim` to the end of `scene`; `on_tick` (if set) is called after every tick.
-void run_to_end(const Scene& scene, crowd::Simulation& sim,
+/// Steps `run` to the end of `scene`; `on_tick` (if set) is called after every tick.
+void run_to_end(const Scene& scene, Run& run,
                 const std::function<void(const crowd::Simulation&)>& on_tick = {});
 
 }  // namespace velos::scene

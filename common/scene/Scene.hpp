@@ -12,6 +12,7 @@
 #include "common/analysis/ImoSimplified.hpp"
 #include "common/crowd/Mind.hpp"
 #include "common/crowd/MotionEffects.hpp"
+#include "common/hazard/HazardTimeline.hpp"
 #include "common/math/Vec.hpp"
 #include "common/nav/DeckMesh.hpp"
 #include "common/nav/NavMesh.hpp"
@@ -72,6 +73,9 @@ struct Population {
   std::string start;      ///< a point (agents within `spread` of it) or an area (anywhere in it)
   double spread{1.0};     ///< m
   std::string target;     ///< a point, or an area (its centroid)
+  /// Points or areas to go to instead when a hazard cuts every route to `target`: the nearest
+  /// one still reachable (by route length).
+  std::vector<std::string> fallback_targets;
   bool demographics{true};      ///< speeds from the demographics table; else `speed`
   double speed_min{1.2}, speed_max{1.2};  ///< m/s, flat floor, when not from the table
   double max_force{3.0};  ///< m/s^2
@@ -82,6 +86,20 @@ struct Population {
   Where where, target_where;
 };
 
+/// A box on a deck whose state a hazard time table sets (docs/hazards.md). It is baked into the
+/// navigation mesh as a door (so it can close without a rebuild), and also listed in
+/// topology.doors, open.
+struct HazardZone {
+  std::string name;
+  std::uint16_t deck{0};
+  Vec2 min{Vec2::Zero()}, max{Vec2::Zero()};  ///< m, ship frame
+};
+struct HazardSpec {
+  std::vector<HazardZone> zones;
+  std::filesystem::path timeline;  ///< the time table, resolved; empty: the zones stay passable
+  std::vector<hazard::ZoneChange> changes;  ///< the time table's rows, by time
+  Where where;
+};
 enum class MotionSourceKind { None, History, Rao, Accelerometer };
 
 struct MotionSpec {
@@ -121,6 +139,7 @@ struct Scene {
   std::vector<Population> populations;
   MotionSpec motion;
   std::vector<CameraSpec> cameras;
+  HazardSpec hazards;
   /// The escape route described for the IMO simplified method, if the scene gives one.
   std::optional<analysis::SimplifiedInput> imo_simplified;
 };

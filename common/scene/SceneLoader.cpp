@@ -254,11 +254,37 @@ bool names_a_place(const Scene& s, const std::string& name) {
   return false;
 }
 
+void read_hazards(const YamlReader& r, const YAML::Node& n, Scene& s) {
+  r.expect_map(n, {"zones", "timeline"}, "hazards");
+  s.hazards.where = where_of(r, n);
+  const YAML::Node zones = r.child(n, "zones", true);
+  r.expect_sequence(zones, "hazards.zones");
+  for (const auto& z : zones) {
+    r.expect_map(z, {"name", "deck", "min", "max"}, "a hazard zone");
+    HazardZone zone;
+    zone.name = r.text(r.child(z, "name", true), "hazard zone name");
+    for (const auto& d : s.topology.doors)
+      if (d.name == zone.name) r.fail(z, "hazard zone " + zone.name + " has the name of a door or of another zone", "a name of its own");
+    zone.deck = known_deck(r, s, r.child(z, "deck", true), "hazard zone deck");
+    zone.min = r.point2(r.child(z, "min", true), "hazard zone min");
+    zone.max = r.point2(r.child(z, "max", true), "hazard zone max");
+    if (!(zone.min.array() < zone.max.array()).all()) r.fail(z, "hazard zone " + zone.name + " has min not below max", "min < max in x and y");
+    s.topology.doors.push_back(nav::Door{zone.name, zone.deck, zone.min, zone.max, true});
+    s.hazards.zones.push_back(std::move(zone));
+  }
+  if (auto v = n["timeline"]) {
+    s.hazards.timeline = r.existing_file(v, "hazards.timeline");
+    std::vector<std::string> names;
+    for (const auto& zone : s.hazards.zones) names.push_back(zone.name);
+    s.hazards.changes = hazard::load_timeline(s.hazards.timeline, names);
+  }
+}
+
 void read_populations(const YamlReader& r, const YAML::Node& n, Scene& s) {
   r.expect_sequence(n, "populations");
   for (const auto& p : n) {
     r.expect_map(p, {"name", "count", "start", "spread", "target", "speed", "demographics", "max_force", "response",
-                     "family_size", "crew", "mind"}, "a population");
+                     "family_size", "crew", "mind", "fallback_targets"}, "a population");
     Population pop;
     pop.where = where_of(r, p);
     pop.name = r.text(r.child(p, "name", true), "population name");
@@ -268,6 +294,14 @@ void read_populations(const YamlReader& r, const YAML::Node& n, Scene& s) {
       *field = r.text(v, std::string("population ") + key);
       if (!names_a_place(s, *field)) r.fail(v, "unknown point or area '" + *field + "'", "the name of a point or an area under topology");
       if (std::string(key) == "target") pop.target_where = where_of(r, v);
+    }
+    if (auto fb = p["fallback_targets"]) {
+      r.expect_sequence(fb, "population fallback_targets");
+      for (const auto& v : fb) {
+        const std::string name = r.text(v, "population fallback target");
+        if (!names_a_place(s, name)) r.fail(v, "unknown point or area '" + name + "'", "the name of a point or an area under topology");
+        pop.fallback_targets.push_back(name);
+      }
     }
     if (auto v = p["spread"]) pop.spread = r.number_in(v, "population spread", 0.0, 1e3);
     if (auto v = p["max_force"]) pop.max_force = r.number_in(v, "population max_force", 1e-3, 1e3);
@@ -498,7 +532,7 @@ Scene load_scene(const fs::path& path, const std::string& case_name, const std::
   for (const auto& o : overrides) apply_override(doc, o, r);
 
   r.expect_map(doc, {"velos_scene", "name", "description", "simulation", "geometry", "topology", "demographics", "minds",
-                     "populations", "ship_motion", "tilted_walking", "imo_simplified", "cameras"}, "the scene");
+                     "populations", "ship_motion", "tilted_walking", "imo_simplified", "cameras", "hazards"}, "the scene");
   s.name = r.text(r.child(doc, "name", true), "name");
   if (auto v = doc["description"]) s.description = r.text(v, "description");
   if (auto v = doc["simulation"]) read_simulation(r, v, s);
@@ -524,6 +558,7 @@ Scene load_scene(const fs::path& path, const std::string& case_name, const std::
   if (auto v = doc["ship_motion"]) read_motion(r, v, s);
   if (auto v = doc["imo_simplified"]) read_imo_simplified(r, v, s);
   if (auto v = doc["cameras"]) read_cameras(r, v, s);
+  if (auto v = doc["hazards"]) read_hazards(r, v, s);
   return s;
 }
 

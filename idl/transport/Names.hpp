@@ -50,6 +50,8 @@ inline const char* event_kind_name(EventKind k) {
     case EventKind::EVENT_RESET: return "reset";
     case EventKind::EVENT_SEA_STATE_CHANGED: return "sea_state_changed";
     case EventKind::EVENT_FINISHED: return "finished";
+    case EventKind::EVENT_REROUTED: return "rerouted";
+    case EventKind::EVENT_CUT_OFF: return "cut_off";
   }
   return "unknown";
 }

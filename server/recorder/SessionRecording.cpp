@@ -63,7 +63,7 @@ Input input_of(const std::string& topic, const void* data, int size) {
 }
 
 EventKind kind_of(const std::string& s) {
-  for (int k = 0; k <= static_cast<int>(EventKind::EVENT_FINISHED); ++k)
+  for (int k = 0; k <= static_cast<int>(EventKind::EVENT_CUT_OFF); ++k)
     if (s == transport::event_kind_name(static_cast<EventKind>(k))) return static_cast<EventKind>(k);
   return EventKind::EVENT_REJECTED;
 }

@@ -14,6 +14,8 @@ const char* event_name(crowd::EventKind k) {
     case crowd::EventKind::MiiStarted: return "mii_started";
     case crowd::EventKind::MiiEnded: return "mii_ended";
     case crowd::EventKind::NoRoute: return "no_route";
+    case crowd::EventKind::Rerouted: return "rerouted";
+    case crowd::EventKind::CutOff: return "cut_off";
   }
   return "unknown";
 }

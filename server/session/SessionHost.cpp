@@ -34,6 +34,8 @@ EventKind event_kind(crowd::EventKind k) {
     case crowd::EventKind::MiiStarted: return EventKind::EVENT_MII_STARTED;
     case crowd::EventKind::MiiEnded: return EventKind::EVENT_MII_ENDED;
     case crowd::EventKind::NoRoute: return EventKind::EVENT_NO_ROUTE;
+    case crowd::EventKind::Rerouted: return EventKind::EVENT_REROUTED;
+    case crowd::EventKind::CutOff: return EventKind::EVENT_CUT_OFF;
   }
   return EventKind::EVENT_NO_ROUTE;
 }
@@ -107,9 +109,13 @@ void SessionHost::index_groups() {
 void SessionHost::rebuild_run(std::uint64_t seed) {
   // The new run is built before the old one goes: a seed whose population cannot be placed
   // leaves the session as it was (the caller rejects the input). The world's doors go back to the
-  // scene's once it stands.
+  // scene's once it stands (the hazard zones' doors are the new run's hazard player's).
   std::unique_ptr<scene::Run> fresh(new scene::Run(scene::make_run(scene_, world_, seed, options_.threads)));
-  for (const auto& d : scene_.topology.doors) world_.navigation->set_door_open(d.name, d.open);
+  auto is_zone = [&](const std::string& name) {
+    return std::any_of(scene_.hazards.zones.begin(), scene_.hazards.zones.end(), [&](const scene::HazardZone& z) { return z.name == name; });
+  };
+  for (const auto& d : scene_.topology.doors)
+    if (!is_zone(d.name)) world_.navigation->set_door_open(d.name, d.open);
   run_ = std::move(fresh);
   if (!blocked_.empty()) {  // the blocked areas go too
     blocked_.clear();
@@ -441,6 +447,7 @@ void SessionHost::rebuild_navigation() {
     if (std::any_of(scene_.topology.doors.begin(), scene_.topology.doors.end(), [&](const nav::Door& s) { return s.name == d.name; }))
       fresh->set_door_open(d.name, d.open);
   run_->sim.set_navigation(fresh.get());
+  if (run_->hazards) run_->hazards->set_navigation(fresh.get());
   world_.navigation = std::move(fresh);
 }
 
@@ -514,7 +521,7 @@ bool SessionHost::wants_step() const {
 bool SessionHost::step() {
   if (!wants_step()) return false;
   if (status_ != SessionStatus::SESSION_RUNNING) --steps_pending_;
-  run_->sim.step();
+  run_->step();
   collect_simulation_events();
   if (scene::run_finished(scene_, run_->sim)) {
     status_ = SessionStatus::SESSION_FINISHED;

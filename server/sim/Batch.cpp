@@ -166,7 +166,7 @@ int run_batch(const BatchOptions& o) {
         const std::uint64_t seed = run_seed(base_seed, r);
         scene::Run run = scene::make_run(scenes[c], worlds[job][c], seed);
         analysis::RunObserver observer(scenes[c]);
-        scene::run_to_end(scenes[c], run.sim, [&](const crowd::Simulation& sim) { observer.observe(sim); });
+        scene::run_to_end(scenes[c], run, [&](const crowd::Simulation& sim) { observer.observe(sim); });
         agent_steps += run.sim.tick() * run.sim.crowd().size();
         slots[k] = observer.finish(run.sim, run.group_names, seed, run.motion_offset);
       } catch (const std::exception& e) {

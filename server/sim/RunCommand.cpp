@@ -32,7 +32,7 @@ int run_once(const RunOptions& o) {
   const auto every = static_cast<std::uint64_t>(std::max(1.0, std::round(sc.sample_interval / sc.dt)));
   db.write_sample(run.sim);
   const auto t0 = std::chrono::steady_clock::now();
-  scene::run_to_end(sc, run.sim, [&](const crowd::Simulation& sim) {
+  scene::run_to_end(sc, run, [&](const crowd::Simulation& sim) {
     observer.observe(sim);
     db.write_events(sim);
     if (sim.tick() % every == 0) db.write_sample(sim);
@@ -69,6 +69,13 @@ int run_once(const RunOptions& o) {
   j["travel_time_s"] = {{"mean", stats.mean}, {"p50", stats.p50}, {"p95", stats.p95}, {"max", stats.max}};
   j["mii_count"] = miis;
   j["time_lost_s"] = lost;
+  if (run.hazards) {  // what each row of the hazard time table did (docs/hazards.md)
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    for (const auto& h : run.hazards->log())
+      rows.push_back({{"t_s", h.t}, {"zone", h.zone}, {"state", hazard::to_string(h.state)}, {"speed_factor", h.speed_factor},
+                      {"inside", h.inside}, {"rerouted", h.rerouted}, {"cut_off", h.cut_off}});
+    j["hazards"] = rows;
+  }
   // Wall time is the one field that differs between identical runs; the per-agent results
   // (arrivals.csv) stay bit-identical.
   j["wall_s"] = wall;
@@ -80,6 +87,10 @@ int run_once(const RunOptions& o) {
   std::printf("velos-sim: %s%s%s seed %llu: %zu/%zu arrived, last at %.2f s; %llu MIIs (simulated %.2f s in %.3f s wall)\n",
               sc.name.c_str(), sc.case_name.empty() ? "" : " case ", sc.case_name.c_str(), static_cast<unsigned long long>(seed),
               stats.arrived, stats.agents, stats.last_arrival, static_cast<unsigned long long>(miis), run.sim.time(), wall);
+  if (run.hazards)
+    for (const auto& h : run.hazards->log())
+      std::printf("velos-sim: at %.2f s zone %s %s: %zu inside, %zu rerouted, %zu cut off\n", h.t, h.zone.c_str(),
+                  hazard::to_string(h.state), h.inside, h.rerouted, h.cut_off);
   std::printf("velos-sim: wrote %s, %s and %s\n", (o.out / "arrivals.csv").c_str(), (o.out / "trajectories.sqlite").c_str(),
               (o.out / "summary.json").c_str());
   return 0;

@@ -1,0 +1,131 @@
+#include "common/scene/HazardPlayer.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <optional>
+
+#include "common/scene/Populate.hpp"
+
+namespace velos::scene {
+
+using hazard::ZoneState;
+
+HazardPlayer::HazardPlayer(const Scene& scene, nav::DeckNavigation* navigation, const std::vector<std::string>& group_names)
+    : navigation_(navigation), zones_(scene.hazards.zones), changes_(scene.hazards.changes) {
+  for (const auto& z : zones_) {
+    navigation_->set_door_open(z.name, true);
+    hazard::ZoneChange passable;
+    passable.zone = z.name;
+    current_.push_back(passable);
+  }
+  std::map<std::string, std::vector<Target>> by_group;
+  for (const auto& pop : scene.populations) {
+    auto& targets = by_group[pop.name];
+    for (const auto& name : pop.fallback_targets) {
+      const Place p = place_of(scene, name);
+      targets.push_back({p.deck, p.centre});
+    }
+  }
+  fallbacks_.resize(group_names.size());
+  for (std::size_t id = 0; id < group_names.size(); ++id)
+    if (auto it = by_group.find(group_names[id]); it != by_group.end()) fallbacks_[id] = it->second;
+  check_.assign(group_names.size(), 0);
+}
+
+ZoneState HazardPlayer::state(const std::string& zone) const {
+  for (const auto& c : current_)
+    if (c.zone == zone) return c.state;
+  throw std::invalid_argument("no hazard zone '" + zone + "'");
+}
+
+double HazardPlayer::zone_factor(const hazard::ZoneChange& c) const {
+  if (c.state == ZoneState::Impassable) return 0.0;
+  if (c.state == ZoneState::Passable) return 1.0;
+  const double k = std::isfinite(c.visibility_m) ? hazard::extinction_from_visibility(c.visibility_m) : 0.0;
+  return c.speed_factor * smoke_.factor(k);
+}
+
+void HazardPlayer::advance(crowd::Simulation& sim) {
+  const double now = sim.time() + 0.5 * sim.dt();  // rows due by this tick, whatever the rounding of t
+  bool topology = false, speeds = false;
+  std::vector<std::size_t> applied;
+  while (next_ < changes_.size() && changes_[next_].t <= now) {
+    const hazard::ZoneChange& c = changes_[next_++];
+    const auto z = static_cast<std::size_t>(
+        std::find_if(current_.begin(), current_.end(), [&](const hazard::ZoneChange& s) { return s.zone == c.zone; }) - current_.begin());
+    const bool was_closed = current_[z].state == ZoneState::Impassable, closed = c.state == ZoneState::Impassable;
+    if (was_closed != closed) {
+      navigation_->set_door_open(c.zone, !closed);
+      topology = true;
+    }
+    current_[z] = c;
+    speeds = true;
+    HazardRecord rec{sim.time(), c.zone, c.state, zone_factor(c), 0, 0, 0};
+    const crowd::Crowd& cr = sim.crowd();
+    const HazardZone& zone = zones_[z];
+    for (std::size_t i = 0; i < cr.size(); ++i)
+      if (cr.deck[i] == zone.deck && cr.on_stair[i] == crowd::kNoStair && cr.status[i] != crowd::AgentStatus::Arrived &&
+          cr.status[i] != crowd::AgentStatus::Removed && (cr.position[i].array() >= zone.min.array()).all() &&
+          (cr.position[i].array() <= zone.max.array()).all())
+        ++rec.inside;
+    log_.push_back(rec);
+    applied.push_back(log_.size() - 1);
+  }
+  if (speeds) {
+    std::vector<crowd::SpeedZone> slow;
+    for (std::size_t z = 0; z < zones_.size(); ++z)
+      if (current_[z].state == ZoneState::Slowed)
+        slow.push_back({zones_[z].deck, zones_[z].min, zones_[z].max, zone_factor(current_[z])});
+    sim.set_speed_zones(std::move(slow));
+  }
+  if (topology) {
+    sim.topology_changed();
+    std::fill(check_.begin(), check_.end(), 1);
+  }
+  // The rerouting of this tick is credited to the last row applied (or, for people who were on a
+  // stair when a zone closed, to the row that closed it, when they step off).
+  HazardRecord* credit = applied.empty() ? nullptr : &log_[applied.back()];
+  if (!credit) {
+    for (auto it = log_.rbegin(); it != log_.rend(); ++it)
+      if (it->state == ZoneState::Impassable) {
+        credit = &*it;
+        break;
+      }
+  }
+  reroute(sim, credit);
+}
+
+void HazardPlayer::reroute(crowd::Simulation& sim, HazardRecord* record) {
+  const crowd::Crowd& cr = sim.crowd();
+  for (std::size_t i = 0; i < cr.size(); ++i) {
+    const std::uint32_t id = cr.id[i];
+    if (id >= check_.size() || !check_[id]) continue;  // avatars have ids past the scene's agents
+    if (cr.status[i] == crowd::AgentStatus::Arrived || cr.status[i] == crowd::AgentStatus::Removed ||
+        cr.role[i] == crowd::AgentRole::Avatar) {
+      check_[id] = 0;
+      continue;
+    }
+    if (cr.on_stair[i] != crowd::kNoStair) continue;  // checked when it steps off
+    check_[id] = 0;
+    if (navigation_->route_length(cr.deck[i], cr.position[i], cr.goal_deck[i], cr.goal[i])) continue;
+    std::optional<Target> best;
+    double best_length = std::numeric_limits<double>::infinity();
+    for (const Target& t : fallbacks_[id])
+      if (const auto l = navigation_->route_length(cr.deck[i], cr.position[i], t.deck, t.at); l && *l < best_length) {
+        best = t;
+        best_length = *l;
+      }
+    if (best) {
+      const std::uint32_t ids[] = {id};
+      sim.redirect(ids, best->deck, best->at);
+      sim.record_event(id, crowd::EventKind::Rerouted);
+      if (record) ++record->rerouted;
+    } else {
+      sim.record_event(id, crowd::EventKind::CutOff);
+      if (record) ++record->cut_off;
+    }
+  }
+}
+
+}  // namespace velos::scene

@@ -1,0 +1,112 @@
+// The hazard example scenes/hazard-fire (docs/hazards.md), its deck a real mesh through assimp and
+// Recast: a fire closes the nearer exit mid-run, smoke slows a corridor.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "common/hazard/SmokeSpeed.hpp"
+#include "common/scene/ScenarioRun.hpp"
+#include "common/scene/SceneLoader.hpp"
+
+namespace velos::scene {
+namespace {
+
+const std::string kScene = std::string(VELOS_SOURCE_DIR) + "/scenes/hazard-fire";
+
+// The forward exit corridor's zone, as scene.yaml gives it.
+bool in_zone(const Vec2& p) { return p.x() >= 13.0 && p.x() <= 19.0 && std::abs(p.y()) <= 1.2; }
+
+struct Outcome {
+  double last_arrival{0.0};
+  std::size_t arrived{0}, rerouted{0}, cut_off{0};
+  std::size_t in_zone_after_close{0};  ///< agent-ticks inside the closed zone
+  std::set<std::uint32_t> arrived_aft;  ///< at the aft exit (x < -19 when arriving)
+  std::vector<double> zone_factors;     ///< speed factors of walkers inside the zone
+  std::vector<Vec2> positions;          ///< at the end, by agent id
+};
+
+Outcome run_case(const std::string& case_name) {
+  const Scene sc = load_scene(kScene, case_name, {});
+  const World world = build_world(sc);
+  scene::Run run = make_run(sc, world, sc.seed);
+  Outcome o;
+  std::vector<Vec2> last(run.sim.crowd().size());
+  for (std::size_t i = 0; i < last.size(); ++i) last[run.sim.crowd().id[i]] = run.sim.crowd().position[i];
+  run_to_end(sc, run, [&](const crowd::Simulation& sim) {
+    const crowd::Crowd& cr = sim.crowd();
+    for (const auto& e : sim.events()) {
+      o.rerouted += e.kind == crowd::EventKind::Rerouted;
+      o.cut_off += e.kind == crowd::EventKind::CutOff;
+      if (e.kind == crowd::EventKind::Arrived) {
+        ++o.arrived;
+        o.last_arrival = sim.time();
+        if (cr.position[sim.slot_of(e.agent)].x() < -19.0) o.arrived_aft.insert(e.agent);
+      }
+    }
+    for (std::size_t i = 0; i < cr.size(); ++i) {
+      // The tick's speed factors were found where its walkers stood at its start: last tick's end.
+      if (cr.status[i] != crowd::AgentStatus::Arrived && in_zone(last[cr.id[i]])) o.zone_factors.push_back(sim.speed_factors()[i]);
+      last[cr.id[i]] = cr.position[i];
+      if (cr.status[i] != crowd::AgentStatus::Arrived && in_zone(cr.position[i]) && sim.time() > 3.0) ++o.in_zone_after_close;
+    }
+  });
+  o.positions = last;
+  return o;
+}
+
+TEST(HazardScenes, AFireClosingTheNearerExitSendsEveryoneToTheOtherAndNobodyThroughIt) {
+  const Outcome clear = run_case("clear");
+  const Outcome fire = run_case("fire");
+  ASSERT_EQ(clear.arrived, 40u);
+  EXPECT_EQ(clear.rerouted, 0u);
+  EXPECT_TRUE(clear.arrived_aft.empty()) << "without the fire everyone takes the nearer, forward exit";
+  // The fire closes the corridor at 3 s, when nobody has reached it (they start at x <= 6 m and
+  // walk at most 1.4 m/s): all 40 lose their route and are sent to the aft exit.
+  EXPECT_EQ(fire.rerouted, 40u);
+  EXPECT_EQ(fire.cut_off, 0u);
+  EXPECT_EQ(fire.arrived, 40u);
+  EXPECT_EQ(fire.arrived_aft.size(), 40u);
+  EXPECT_EQ(fire.in_zone_after_close, 0u) << "agent-ticks inside the burning corridor";
+  // The aft exit is farther: 20-28 m to walk instead of 14-22, plus the time walked the wrong way.
+  EXPECT_GT(fire.last_arrival, clear.last_arrival + 4.0);
+}
+
+TEST(HazardScenes, SmokeSlowsTheWalkersInTheCorridorByTheStatedLaw) {
+  const Outcome smoke = run_case("smoke");
+  const Outcome clear = run_case("clear");
+  ASSERT_EQ(smoke.arrived, 40u);
+  EXPECT_EQ(smoke.rerouted, 0u) << "smoke slows, it does not close the corridor";
+  // Visibility 2 m: K = 3 / 2 = 1.5 1/m, factor 1 - (0.057 / 0.706) 1.5 = 0.8789 on flat, still water.
+  const double expected = hazard::SmokeSpeedLaw{}.factor(hazard::extinction_from_visibility(2.0));
+  ASSERT_FALSE(smoke.zone_factors.empty());
+  for (double f : smoke.zone_factors) ASSERT_DOUBLE_EQ(f, expected);
+  ASSERT_FALSE(clear.zone_factors.empty());
+  for (double f : clear.zone_factors) ASSERT_EQ(f, 1.0);
+  EXPECT_GT(smoke.last_arrival, clear.last_arrival);
+}
+
+TEST(HazardScenes, ARunWithHazardsIsDeterministic) {
+  const Outcome a = run_case("fire"), b = run_case("fire");
+  ASSERT_EQ(a.positions.size(), b.positions.size());
+  for (std::size_t i = 0; i < a.positions.size(); ++i) EXPECT_EQ(a.positions[i], b.positions[i]) << "agent " << i;
+  EXPECT_EQ(a.last_arrival, b.last_arrival);
+}
+
+// The world's navigation is shared by the runs of a thread one after the other: a run without
+// the fire after one with it must find the forward exit open again.
+TEST(HazardScenes, TheNextRunOnTheSameWorldStartsWithTheZonesOpen) {
+  const Scene sc = load_scene(kScene, "fire", {});
+  const World world = build_world(sc);
+  scene::Run first = make_run(sc, world, 1);
+  run_to_end(sc, first);
+  EXPECT_EQ(first.hazards->state("fwd-corridor"), hazard::ZoneState::Impassable);
+  ASSERT_EQ(first.hazards->log().size(), 1u);
+  EXPECT_EQ(first.hazards->log()[0].rerouted, 40u);
+  scene::Run second = make_run(sc, world, 1);
+  EXPECT_EQ(second.hazards->state("fwd-corridor"), hazard::ZoneState::Passable);
+  EXPECT_TRUE(world.navigation->plan(1, Vec2(0.0, 0.0), Vec2(21.0, 0.0)).has_value());
+}
+
+}  // namespace
+}  // namespace velos::scene
