@@ -187,6 +187,21 @@ bool DeckNavigation::set_door_open(const std::string& name, bool open) {
   throw std::invalid_argument("no door named '" + name + "'");
 }
 
+void DeckNavigation::set_door_avoided(const std::string& name, bool avoided) {
+  for (const auto& door : topology_.doors) {
+    if (door.name != name) continue;
+    {
+      std::lock_guard lock(cache_mutex_);
+      walks_.clear();
+      to_goal_.clear();
+    }
+    for (auto& d : decks_)
+      if (d.id == door.deck) d.navmesh.set_door_avoided(name, avoided);
+    return;
+  }
+  throw std::invalid_argument("no door named '" + name + "'");
+}
+
 bool DeckNavigation::walkable(std::uint16_t deck, const Vec2& p, double tolerance) const {
   const DeckGeometry* d = find(deck);
   return d && d->navmesh.on_mesh(Vec3(p.x(), p.y(), d->floor_z), tolerance);

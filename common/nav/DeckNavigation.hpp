@@ -56,6 +56,10 @@ class DeckNavigation final : public crowd::Navigation {
   /// a wall. Returns false if it already was so. Throws std::invalid_argument for an unknown door.
   /// The simulation must then be told (Simulation::topology_changed) so that agents replan.
   bool set_door_open(const std::string& name, bool open);
+  /// Marks a door to be avoided (a smoky zone): routes go round it while another way exists
+  /// (NavMesh::set_door_avoided). Throws std::invalid_argument for an unknown door. The
+  /// simulation must then be told, as for set_door_open.
+  void set_door_avoided(const std::string& name, bool avoided);
   [[nodiscard]] const Topology& topology() const { return topology_; }
   /// True if p is on the deck's navigation mesh (within `tolerance` m).
   [[nodiscard]] bool walkable(std::uint16_t deck, const Vec2& p, double tolerance = 0.3) const;

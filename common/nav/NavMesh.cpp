@@ -26,10 +26,12 @@ namespace velos::nav {
 namespace {
 
 // Polygon flags. Every polygon is either plain floor or part of a door; a closed door's
-// polygons also carry kClosed, which the query filter excludes.
+// polygons also carry kClosed, which the query filter excludes; an avoided one's kAvoid, which
+// routes leave out while they can.
 constexpr unsigned short kWalk = 0x1;
 constexpr unsigned short kDoor = 0x2;
 constexpr unsigned short kClosed = 0x4;
+constexpr unsigned short kAvoid = 0x8;
 
 // Recast area ids: 63 is plain walkable floor; doors take 1..62 by build order (cycling when a
 // deck has more doors, which only matters if two doors with the same id touch).
@@ -126,6 +128,10 @@ struct NavMesh::Impl {
     DoorZone zone;
     std::vector<dtPolyRef> polys;
     bool open{true};
+    bool avoided{false};
+    [[nodiscard]] unsigned short flags() const {
+      return static_cast<unsigned short>(kDoor | (open ? 0 : kClosed) | (avoided ? kAvoid : 0));
+    }
   };
 
   NavMeshParams params;
@@ -135,6 +141,8 @@ struct NavMesh::Impl {
   std::unique_ptr<dtNavMeshQuery, QueryDeleter> query;
   dtQueryFilter filter;      // plans around closed doors
   dtQueryFilter any_filter;  // geometry only, for on_mesh
+  dtQueryFilter avoid_filter;  // plans around closed and avoided doors
+  int avoided{0};              // doors avoided now
   int polys{0};
   // Scratch buffers for find_path, sized once (a path visits each polygon at most once).
   std::vector<dtPolyRef> path;
@@ -184,6 +192,8 @@ std::unique_ptr<NavMesh::Impl> NavMesh::Impl::make(const NavMeshParams& params,
     throw std::runtime_error("Detour: cannot initialise the navmesh query");
   impl->filter.setIncludeFlags(kWalk | kDoor);
   impl->filter.setExcludeFlags(kClosed);
+  impl->avoid_filter.setIncludeFlags(kWalk | kDoor);
+  impl->avoid_filter.setExcludeFlags(kClosed | kAvoid);
   impl->any_filter.setIncludeFlags(0xffff);
   impl->any_filter.setExcludeFlags(0);
   impl->path.resize(static_cast<std::size_t>(std::max(impl->polys, 1)));
@@ -369,6 +379,26 @@ NavMesh NavMesh::build(const TriangleMesh& deck, const NavMeshParams& params,
 
 std::optional<std::vector<Vec3>> NavMesh::find_path(const Vec3& from, const Vec3& to) const {
   Impl& m = *impl_;
+  if (m.avoided > 0) {
+    // Round the avoided doors when a route does; through them when it must, or when it starts
+    // or ends in one (whoever is in the smoke walks out of it; a goal inside it is still the goal).
+    const auto ext = m.half_extents();
+    const auto start = to_recast(from), end = to_recast(to);
+    dtPolyRef start_ref = 0, end_ref = 0;
+    float start_pt[3], end_pt[3];
+    unsigned short start_flags = 0, end_flags = 0;
+    const bool ends_found =
+        dtStatusSucceed(m.query->findNearestPoly(start.data(), ext.data(), &m.filter, &start_ref, start_pt)) && start_ref != 0 &&
+        dtStatusSucceed(m.query->findNearestPoly(end.data(), ext.data(), &m.filter, &end_ref, end_pt)) && end_ref != 0 &&
+        dtStatusSucceed(m.mesh->getPolyFlags(start_ref, &start_flags)) && dtStatusSucceed(m.mesh->getPolyFlags(end_ref, &end_flags));
+    if (ends_found && !((start_flags | end_flags) & kAvoid))
+      if (auto round = find_path_with(m.avoid_filter, from, to)) return round;
+  }
+  return find_path_with(m.filter, from, to);
+}
+
+std::optional<std::vector<Vec3>> NavMesh::find_path_with(const dtQueryFilter& filter, const Vec3& from, const Vec3& to) const {
+  Impl& m = *impl_;
   const auto ext = m.half_extents();
   const auto start = to_recast(from);
   const auto end = to_recast(to);
@@ -377,16 +407,16 @@ std::optional<std::vector<Vec3>> NavMesh::find_path(const Vec3& from, const Vec3
   float start_pt[3];
   float end_pt[3];
   if (dtStatusFailed(
-          m.query->findNearestPoly(start.data(), ext.data(), &m.filter, &start_ref, start_pt)) ||
+          m.query->findNearestPoly(start.data(), ext.data(), &filter, &start_ref, start_pt)) ||
       start_ref == 0)
     return std::nullopt;
   if (dtStatusFailed(
-          m.query->findNearestPoly(end.data(), ext.data(), &m.filter, &end_ref, end_pt)) ||
+          m.query->findNearestPoly(end.data(), ext.data(), &filter, &end_ref, end_pt)) ||
       end_ref == 0)
     return std::nullopt;
 
   int npath = 0;
-  const dtStatus status = m.query->findPath(start_ref, end_ref, start_pt, end_pt, &m.filter,
+  const dtStatus status = m.query->findPath(start_ref, end_ref, start_pt, end_pt, &filter,
                                             m.path.data(), &npath, static_cast<int>(m.path.size()));
   // Detour answers an unreachable end with a partial path to the nearest reachable polygon.
   if (dtStatusFailed(status) || dtStatusDetail(status, DT_PARTIAL_RESULT) || npath == 0 ||
@@ -416,8 +446,15 @@ std::optional<std::vector<Vec3>> NavMesh::find_path(const Vec3& from, const Vec3
 void NavMesh::set_door_open(const std::string& name, bool open) {
   Impl::Door& door = impl_->door(name);
   door.open = open;
-  for (dtPolyRef ref : door.polys)
-    impl_->mesh->setPolyFlags(ref, open ? kDoor : static_cast<unsigned short>(kDoor | kClosed));
+  for (dtPolyRef ref : door.polys) impl_->mesh->setPolyFlags(ref, door.flags());
+}
+
+void NavMesh::set_door_avoided(const std::string& name, bool avoided) {
+  Impl::Door& door = impl_->door(name);
+  if (door.avoided == avoided) return;
+  door.avoided = avoided;
+  impl_->avoided += avoided ? 1 : -1;
+  for (dtPolyRef ref : door.polys) impl_->mesh->setPolyFlags(ref, door.flags());
 }
 
 bool NavMesh::door_open(const std::string& name) const { return impl_->door(name).open; }

@@ -11,6 +11,8 @@
 #include "common/math/Vec.hpp"
 #include "common/nav/DeckMesh.hpp"
 
+class dtQueryFilter;
+
 class dtNavMesh;
 
 namespace velos::nav {
@@ -60,6 +62,8 @@ class NavMesh {
   /// surface, up to cell_height above the floor). std::nullopt when either end is off the mesh
   /// (or only near closed doors' polygons) or `to` is unreachable (for instance behind a closed
   /// door). Cost: about 2-5 us for a few metres, 60-90 us bow to stern of a 160 m cabin deck.
+  /// Avoided doors (set_door_avoided) are left out while another path exists, unless `from` or
+  /// `to` is in one.
   std::optional<std::vector<Vec3>> find_path(const Vec3& from, const Vec3& to) const;
 
   /// Opens or closes a door: a closed door's polygons are excluded from planning, so paths go
@@ -67,6 +71,9 @@ class NavMesh {
   void set_door_open(const std::string& name, bool open);
   /// @throws std::invalid_argument for an unknown name.
   bool door_open(const std::string& name) const;
+  /// Marks a door's polygons to be avoided (a smoky zone): find_path goes round them when it can.
+  /// @throws std::invalid_argument for an unknown name.
+  void set_door_avoided(const std::string& name, bool avoided);
   /// The doors the mesh was built with, in build order.
   std::vector<DoorZone> doors() const;
 
@@ -103,6 +110,7 @@ class NavMesh {
  private:
   struct Impl;
   explicit NavMesh(std::unique_ptr<Impl> impl);
+  std::optional<std::vector<Vec3>> find_path_with(const dtQueryFilter& filter, const Vec3& from, const Vec3& to) const;
   std::unique_ptr<Impl> impl_;
 };
 

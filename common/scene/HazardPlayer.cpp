@@ -12,9 +12,11 @@ namespace velos::scene {
 using hazard::ZoneState;
 
 HazardPlayer::HazardPlayer(const Scene& scene, nav::DeckNavigation* navigation, const std::vector<std::string>& group_names)
-    : navigation_(navigation), zones_(scene.hazards.zones), changes_(scene.hazards.changes) {
+    : navigation_(navigation), zones_(scene.hazards.zones), changes_(scene.hazards.changes),
+      avoid_visibility_m_(scene.hazards.avoid_visibility_m) {
   for (const auto& z : zones_) {
     navigation_->set_door_open(z.name, true);
+    navigation_->set_door_avoided(z.name, false);
     hazard::ZoneChange passable;
     passable.zone = z.name;
     current_.push_back(passable);
@@ -46,6 +48,49 @@ double HazardPlayer::zone_factor(const hazard::ZoneChange& c) const {
   return c.speed_factor * smoke_.factor(k);
 }
 
+bool HazardPlayer::avoided(const hazard::ZoneChange& c) const {
+  return c.state == ZoneState::Slowed && c.visibility_m < avoid_visibility_m_;
+}
+
+namespace {
+
+bool inside(const HazardZone& z, const Vec2& p) { return (p.array() >= z.min.array()).all() && (p.array() <= z.max.array()).all(); }
+
+// Whether segment a-b meets the box (slabs, Liang-Barsky).
+bool segment_meets(const HazardZone& z, const Vec2& a, const Vec2& b) {
+  double t0 = 0.0, t1 = 1.0;
+  const Vec2 d = b - a;
+  for (int k = 0; k < 2; ++k) {
+    if (std::abs(d[k]) < 1e-12) {
+      if (a[k] < z.min[k] || a[k] > z.max[k]) return false;
+      continue;
+    }
+    double ta = (z.min[k] - a[k]) / d[k], tb = (z.max[k] - a[k]) / d[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool HazardPlayer::inside_avoided(std::uint16_t deck, const Vec2& p) const {
+  for (std::size_t z = 0; z < zones_.size(); ++z)
+    if (zones_[z].deck == deck && avoided(current_[z]) && inside(zones_[z], p)) return true;
+  return false;
+}
+
+bool HazardPlayer::crosses_avoided(std::uint16_t deck, const std::vector<Vec2>& leg) const {
+  for (std::size_t z = 0; z < zones_.size(); ++z) {
+    if (zones_[z].deck != deck || !avoided(current_[z])) continue;
+    for (std::size_t k = 0; k + 1 < leg.size(); ++k)
+      if (segment_meets(zones_[z], leg[k], leg[k + 1])) return true;
+  }
+  return false;
+}
+
 void HazardPlayer::advance(crowd::Simulation& sim) {
   const double now = sim.time() + 0.5 * sim.dt();  // rows due by this tick, whatever the rounding of t
   bool topology = false, speeds = false;
@@ -59,6 +104,10 @@ void HazardPlayer::advance(crowd::Simulation& sim) {
       navigation_->set_door_open(c.zone, !closed);
       topology = true;
     }
+    if (avoided(current_[z]) != avoided(c)) {
+      navigation_->set_door_avoided(c.zone, avoided(c));
+      topology = true;
+    }
     current_[z] = c;
     speeds = true;
     HazardRecord rec{sim.time(), c.zone, c.state, zone_factor(c), 0, 0, 0};
@@ -69,6 +118,7 @@ void HazardPlayer::advance(crowd::Simulation& sim) {
           cr.status[i] != crowd::AgentStatus::Removed && (cr.position[i].array() >= zone.min.array()).all() &&
           (cr.position[i].array() <= zone.max.array()).all())
         ++rec.inside;
+    if (avoided(c)) rec.speed_factor = zone_factor(c);
     log_.push_back(rec);
     applied.push_back(log_.size() - 1);
   }
@@ -108,14 +158,31 @@ void HazardPlayer::reroute(crowd::Simulation& sim, HazardRecord* record) {
     }
     if (cr.on_stair[i] != crowd::kNoStair) continue;  // checked when it steps off
     check_[id] = 0;
-    if (navigation_->route_length(cr.deck[i], cr.position[i], cr.goal_deck[i], cr.goal[i])) continue;
+    const std::uint16_t deck = cr.deck[i];
+    const Vec2& at = cr.position[i];
+    // Smoke turns away only who is not in it yet; of a route across decks the first leg is seen.
+    const bool judge_smoke = !inside_avoided(deck, at);
+    auto clear = [&](std::uint16_t goal_deck, const Vec2& goal) {
+      const auto leg = navigation_->plan_leg(deck, at, goal_deck, goal);
+      return leg && !crosses_avoided(deck, leg->corners);
+    };
+    const bool reachable = navigation_->route_length(deck, at, cr.goal_deck[i], cr.goal[i]).has_value();
+    if (reachable && (!judge_smoke || clear(cr.goal_deck[i], cr.goal[i]))) continue;
+    // The nearest fallback target that can be reached, clear of smoke if any is.
     std::optional<Target> best;
+    bool best_clear = false;
     double best_length = std::numeric_limits<double>::infinity();
-    for (const Target& t : fallbacks_[id])
-      if (const auto l = navigation_->route_length(cr.deck[i], cr.position[i], t.deck, t.at); l && *l < best_length) {
+    for (const Target& t : fallbacks_[id]) {
+      const auto l = navigation_->route_length(deck, at, t.deck, t.at);
+      if (!l) continue;
+      const bool c = judge_smoke && clear(t.deck, t.at);
+      if ((c && !best_clear) || (c == best_clear && *l < best_length)) {
         best = t;
+        best_clear = c;
         best_length = *l;
       }
+    }
+    if (reachable && !best_clear) continue;  // every way is through the smoke: keep to the target
     if (best) {
       const std::uint32_t ids[] = {id};
       sim.redirect(ids, best->deck, best->at);

@@ -4,7 +4,9 @@
 /// wall) and everyone replans; whoever then has no route to their target is sent to the nearest
 /// reachable of their population's fallback targets (event Rerouted), or is cut off (CutOff). A
 /// slowed zone multiplies the speed limit of the walkers inside it by its speed factor and by the
-/// smoke law at its visibility.
+/// smoke law at its visibility. A zone whose visibility is below the scene's avoid_visibility_m is
+/// avoided: routes go round it while they can, and whoever's route must cross it (not already
+/// inside) goes to a fallback target whose route does not, if one has (event Rerouted).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -49,6 +51,10 @@ class HazardPlayer {
   };
   void reroute(crowd::Simulation& sim, HazardRecord* record);
   [[nodiscard]] double zone_factor(const hazard::ZoneChange& c) const;
+  [[nodiscard]] bool avoided(const hazard::ZoneChange& c) const;
+  /// Whether `leg` passes through an avoided zone on `deck`.
+  [[nodiscard]] bool crosses_avoided(std::uint16_t deck, const std::vector<Vec2>& leg) const;
+  [[nodiscard]] bool inside_avoided(std::uint16_t deck, const Vec2& p) const;
 
   nav::DeckNavigation* navigation_;
   std::vector<HazardZone> zones_;
@@ -58,6 +64,7 @@ class HazardPlayer {
   std::vector<std::vector<Target>> fallbacks_;     ///< by agent id
   std::vector<std::uint8_t> check_;                ///< by agent id: see whether it still has a route
   hazard::SmokeSpeedLaw smoke_;
+  double avoid_visibility_m_;
   std::vector<HazardRecord> log_;
 };
 

@@ -98,6 +98,9 @@ struct HazardSpec {
   std::vector<HazardZone> zones;
   std::filesystem::path timeline;  ///< the time table, resolved; empty: the zones stay passable
   std::vector<hazard::ZoneChange> changes;  ///< the time table's rows, by time
+  /// m: nobody enters a zone whose visibility is below this while another way or a fallback target
+  /// is clear of it (docs/hazards.md); 0: smoke never turns anyone away.
+  double avoid_visibility_m{3.0};
   Where where;
 };
 enum class MotionSourceKind { None, History, Rao, Accelerometer };

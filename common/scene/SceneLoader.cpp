@@ -255,7 +255,8 @@ bool names_a_place(const Scene& s, const std::string& name) {
 }
 
 void read_hazards(const YamlReader& r, const YAML::Node& n, Scene& s) {
-  r.expect_map(n, {"zones", "timeline"}, "hazards");
+  r.expect_map(n, {"zones", "timeline", "avoid_visibility_m"}, "hazards");
+  if (auto v = n["avoid_visibility_m"]) s.hazards.avoid_visibility_m = r.number_in(v, "hazards.avoid_visibility_m", 0.0, 100.0);
   s.hazards.where = where_of(r, n);
   const YAML::Node zones = r.child(n, "zones", true);
   r.expect_sequence(zones, "hazards.zones");

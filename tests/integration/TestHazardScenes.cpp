@@ -22,11 +22,13 @@ struct Outcome {
   std::size_t arrived{0}, rerouted{0}, cut_off{0};
   std::size_t in_zone_after_close{0};  ///< agent-ticks inside the closed zone
   std::set<std::uint32_t> arrived_aft;  ///< at the aft exit (x < -19 when arriving)
-  std::vector<double> zone_factors;     ///< speed factors of walkers inside the zone
+  std::vector<std::pair<double, double>> zone_factors;  ///< (time, speed factor) of walkers inside the zone
+  std::set<std::uint32_t> entered_after;  ///< agents inside the zone after `after_s` who were not at `after_s`
+  std::set<std::uint32_t> inside_at;      ///< agents inside the zone at `after_s`
   std::vector<Vec2> positions;          ///< at the end, by agent id
 };
 
-Outcome run_case(const std::string& case_name) {
+Outcome run_case(const std::string& case_name, double after_s = 1e9) {
   const Scene sc = load_scene(kScene, case_name, {});
   const World world = build_world(sc);
   scene::Run run = make_run(sc, world, sc.seed);
@@ -46,8 +48,13 @@ Outcome run_case(const std::string& case_name) {
     }
     for (std::size_t i = 0; i < cr.size(); ++i) {
       // The tick's speed factors were found where its walkers stood at its start: last tick's end.
-      if (cr.status[i] != crowd::AgentStatus::Arrived && in_zone(last[cr.id[i]])) o.zone_factors.push_back(sim.speed_factors()[i]);
-      last[cr.id[i]] = cr.position[i];
+      const std::uint32_t id = cr.id[i];
+      if (cr.status[i] != crowd::AgentStatus::Arrived && in_zone(last[id])) o.zone_factors.emplace_back(sim.time(), sim.speed_factors()[i]);
+      last[id] = cr.position[i];
+      if (cr.status[i] != crowd::AgentStatus::Arrived && in_zone(cr.position[i])) {
+        if (std::abs(sim.time() - after_s) < 0.5 * sim.dt()) o.inside_at.insert(id);
+        else if (sim.time() > after_s && !o.inside_at.count(id)) o.entered_after.insert(id);
+      }
       if (cr.status[i] != crowd::AgentStatus::Arrived && in_zone(cr.position[i]) && sim.time() > 3.0) ++o.in_zone_after_close;
     }
   });
@@ -72,17 +79,31 @@ TEST(HazardScenes, AFireClosingTheNearerExitSendsEveryoneToTheOtherAndNobodyThro
   EXPECT_GT(fire.last_arrival, clear.last_arrival + 4.0);
 }
 
-TEST(HazardScenes, SmokeSlowsTheWalkersInTheCorridorByTheStatedLaw) {
-  const Outcome smoke = run_case("smoke");
+// Smoke at visibility 2 m fills the forward corridor at 8 s. Below the scene's 3 m nobody enters
+// it while the aft exit is clear: those in it walk on, slowed by the law; the others turn back.
+TEST(HazardScenes, SmokeSlowsTheWalkersInTheCorridorByTheStatedLawAndTurnsTheOthersAway) {
+  const Outcome smoke = run_case("smoke", 8.0);
   const Outcome clear = run_case("clear");
   ASSERT_EQ(smoke.arrived, 40u);
-  EXPECT_EQ(smoke.rerouted, 0u) << "smoke slows, it does not close the corridor";
+  EXPECT_GT(smoke.inside_at.size(), 0u) << "the fastest are in the corridor at 8 s";
+  EXPECT_EQ(smoke.rerouted + smoke.inside_at.size(), 40u) << "everyone else is sent to the aft exit";
+  EXPECT_EQ(smoke.cut_off, 0u);
+  EXPECT_TRUE(smoke.entered_after.empty()) << smoke.entered_after.size() << " walked into the smoke after 8 s";
+  EXPECT_EQ(smoke.arrived_aft.size(), smoke.rerouted);
   // Visibility 2 m: K = 3 / 2 = 1.5 1/m, factor 1 - (0.057 / 0.706) 1.5 = 0.8789 on flat, still water.
   const double expected = hazard::SmokeSpeedLaw{}.factor(hazard::extinction_from_visibility(2.0));
-  ASSERT_FALSE(smoke.zone_factors.empty());
-  for (double f : smoke.zone_factors) ASSERT_DOUBLE_EQ(f, expected);
+  std::size_t smoky = 0;
+  for (const auto& [t, f] : smoke.zone_factors) {
+    if (t > 8.0 + 1e-9) {
+      ++smoky;
+      ASSERT_DOUBLE_EQ(f, expected) << "at " << t << " s";
+    } else {
+      ASSERT_EQ(f, 1.0) << "at " << t << " s, before the smoke";
+    }
+  }
+  EXPECT_GT(smoky, 0u);
   ASSERT_FALSE(clear.zone_factors.empty());
-  for (double f : clear.zone_factors) ASSERT_EQ(f, 1.0);
+  for (const auto& [t, f] : clear.zone_factors) ASSERT_EQ(f, 1.0);
   EXPECT_GT(smoke.last_arrival, clear.last_arrival);
 }
 

@@ -128,6 +128,40 @@ TEST(NavMesh, ClosedDoorBlocksAndReopeningRestores) {
   expect_same_path(*open_path, *again, 1e-9);
 }
 
+// A smoky zone (an avoided door): routes go round it while they can, through it when they must.
+TEST(NavMesh, AvoidedDoorIsRoundedWhileAnotherWayExists) {
+  const std::vector<DoorZone> doors{kDoors[0], {"smoke", {3.0, 1.0}, {7.0, 5.0}}};
+  NavMesh mesh = NavMesh::build(load_mesh(kDeckFile), NavMeshParams{}, doors);
+  auto crosses_smoke = [](const std::vector<Vec3>& path) {
+    for (std::size_t i = 1; i < path.size(); ++i)
+      for (int k = 0; k <= 20; ++k) {  // samples every 5% of each segment
+        const Vec3 p = path[i - 1] + (path[i] - path[i - 1]) * (k / 20.0);
+        if (p.x() > 3.0 && p.x() < 7.0 && p.y() > 1.0 && p.y() < 5.0) return true;
+      }
+    return false;
+  };
+  const Vec3 west{1.5, 3.0, 0}, east{8.5, 3.0, 0};
+  const auto straight = mesh.find_path(west, east);
+  ASSERT_TRUE(straight.has_value());
+  EXPECT_TRUE(crosses_smoke(*straight));
+  mesh.set_door_avoided("smoke", true);
+  const auto round = mesh.find_path(west, east);
+  ASSERT_TRUE(round.has_value());
+  EXPECT_FALSE(crosses_smoke(*round));
+  EXPECT_GT(plan_length(*round), plan_length(*straight) + 1.0);
+  // Out of the smoke from inside it: still a path; and the gap, avoided too, is the only way east.
+  EXPECT_TRUE(mesh.find_path({5.0, 3.0, 0}, west).has_value());
+  mesh.set_door_avoided("gap", true);
+  EXPECT_TRUE(mesh.find_path(kFrom, kTo).has_value());
+  // A closed door stays closed whatever its avoidance; un-avoiding restores the straight path.
+  mesh.set_door_open("gap", false);
+  EXPECT_FALSE(mesh.find_path(kFrom, kTo).has_value());
+  mesh.set_door_avoided("smoke", false);
+  const auto again = mesh.find_path(west, east);
+  ASSERT_TRUE(again.has_value());
+  expect_same_path(*straight, *again, 1e-9);
+}
+
 TEST(NavMesh, UnknownDoorThrows) {
   NavMesh mesh = deck();
   EXPECT_THROW(mesh.set_door_open("nope", false), std::invalid_argument);
