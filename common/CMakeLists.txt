@@ -12,6 +12,7 @@ target_sources(velos_common PRIVATE
   crowd/TiltedWalking.cpp
   crowd/Simulation.cpp
   crowd/WorkerPool.cpp
+  hazard/FdsDevices.cpp
   hazard/HazardTimeline.cpp
   nav/DeckNavigation.cpp
   nav/Polygon.cpp

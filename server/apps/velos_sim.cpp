@@ -3,10 +3,12 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 #include <thread>
 
 #include "common/app/CliMain.hpp"
+#include "common/hazard/FdsDevices.hpp"
 #include "server/export/JuPedSimExport.hpp"
 #include "server/report/Report.hpp"
 #include "server/sim/SessionReport.hpp"
@@ -96,7 +98,32 @@ int main(int argc, char** argv) {
   report->add_flag("--no-pictures", no_pictures, "No rendered pictures or videos (they run each case's first run again)");
   report->add_flag("--no-video", no_video, "Pictures, but no video of each case's run");
 
+  std::string fds_devc, fds_map, fds_out;
+  hazard::FdsConversion fds_options;
+  double fds_temperature = 0.0;
+  CLI::App* from_fds = app.add_subcommand("hazards-from-fds", "Turn FDS device output (CHID_devc.csv) into a hazard time table for a scene's\n"
+                                                              "hazards.timeline: each zone of the map at each FDS time, by the worst of its devices\n"
+                                                              "(docs/hazards.md, \"From FDS\").");
+  from_fds->add_option("devc", fds_devc, "FDS device file, CHID_devc.csv")->required();
+  from_fds->add_option("--map", fds_map, "CSV device,zone,quantity (visibility in m, extinction in 1/m, temperature in C)")->required();
+  from_fds->add_option("--out", fds_out, "The time table to write (CSV)")->required();
+  from_fds->add_option("--impassable-temperature", fds_temperature, "C at or above which a zone is impassable (required with temperature devices)")
+      ->check(CLI::Range(-50.0, 2000.0));
+  from_fds->add_option("--visibility-constant", fds_options.visibility_constant, "C of S = C/K for extinction devices (default 3, FDS's)")
+      ->check(CLI::Range(0.5, 20.0));
+  from_fds->add_option("--clear-visibility", fds_options.clear_visibility_m, "m at or above which a zone is passable (default 30, FDS's cap)")
+      ->check(CLI::Range(0.1, 1000.0));
+
   return app::cli_main(app, argc, argv, [&]() -> int {
+    if (from_fds->parsed()) {
+      if (from_fds->count("--impassable-temperature")) fds_options.impassable_temperature_c = fds_temperature;
+      const auto rows = hazard::convert_fds(hazard::read_fds_devices(fds_devc), hazard::read_fds_map(fds_map), fds_map, fds_options);
+      std::ofstream out(fds_out, std::ios::binary);
+      hazard::write_timeline(out, rows);
+      if (!out) throw std::runtime_error("cannot write " + fds_out);
+      std::printf("velos-sim hazards-from-fds: %zu rows to %s\n", rows.size(), fds_out.c_str());
+      return 0;
+    }
     if (run->parsed()) return server::run_once(ro);
     if (batch->parsed()) {
       if (!cases.empty()) {
