@@ -28,6 +28,10 @@ struct Run {
   }
 };
 
+/// The ship's motion a run of `scene` meets: the world's sea-state record from `offset` s into it
+/// (still water without one), under the scene's flooding heel and trim if it has one.
+std::shared_ptr<const ship::MotionSource> run_motion(const Scene& scene, const World& world, double offset);
+
 /// The run of `scene` for seed `seed`, ready to step (t = 0). `threads` for its step.
 Run make_run(const Scene& scene, const World& world, std::uint64_t seed, unsigned threads = 1);
 

@@ -13,6 +13,7 @@
 #include "common/crowd/Mind.hpp"
 #include "common/crowd/MotionEffects.hpp"
 #include "common/hazard/HazardTimeline.hpp"
+#include "common/math/PiecewiseLinear.hpp"
 #include "common/math/Vec.hpp"
 #include "common/nav/DeckMesh.hpp"
 #include "common/nav/NavMesh.hpp"
@@ -101,6 +102,10 @@ struct HazardSpec {
   /// m: nobody enters a zone whose visibility is below this while another way or a fallback target
   /// is clear of it (docs/hazards.md); 0: smoke never turns anyone away.
   double avoid_visibility_m{3.0};
+  /// A flooding's mean heel and trim (rad, against s from the start of the run), from the CSV
+  /// `t,heel_deg,trim_deg`: added to the ship's motion (ship::MeanInclination). Empty: none.
+  std::filesystem::path flooding;
+  PiecewiseLinear heel, trim;
   Where where;
 };
 enum class MotionSourceKind { None, History, Rao, Accelerometer };

@@ -4,6 +4,7 @@
 #include <limits>
 #include <numbers>
 
+#include "common/io/CsvReader.hpp"
 #include "common/scene/YamlReader.hpp"
 
 namespace velos::scene {
@@ -255,10 +256,28 @@ bool names_a_place(const Scene& s, const std::string& name) {
 }
 
 void read_hazards(const YamlReader& r, const YAML::Node& n, Scene& s) {
-  r.expect_map(n, {"zones", "timeline", "avoid_visibility_m"}, "hazards");
+  r.expect_map(n, {"zones", "timeline", "avoid_visibility_m", "flooding"}, "hazards");
+  if (auto v = n["flooding"]) {
+    s.hazards.flooding = r.existing_file(v, "hazards.flooding");
+    const io::CsvColumns c = io::read_csv_columns(s.hazards.flooding, {"t", "heel_deg", "trim_deg"}, {}, "t,heel_deg,trim_deg");
+    io::require_increasing(c, "t");
+    std::vector<std::pair<double, double>> heel, trim;
+    for (std::size_t k = 0; k < c.rows(); ++k) {
+      const double t = c.column("t")[k], h = c.column("heel_deg")[k], p = c.column("trim_deg")[k];
+      if (t < 0.0) throw InputError(c.file, c.lines[k], 1, "t is negative", "s from the start of the run, >= 0");
+      if (std::abs(h) > 30.0 || std::abs(p) > 10.0)
+        throw InputError(c.file, c.lines[k], 0, "a heel of " + std::to_string(h) + " deg or a trim of " + std::to_string(p) + " deg",
+                         "|heel| <= 30 deg and |trim| <= 10 deg (small-angle flooding; beyond, the ship is lost)");
+      heel.emplace_back(t, h * std::numbers::pi / 180.0);
+      trim.emplace_back(t, p * std::numbers::pi / 180.0);
+    }
+    s.hazards.heel = PiecewiseLinear(std::move(heel));
+    s.hazards.trim = PiecewiseLinear(std::move(trim));
+  }
+  if (!n["zones"] && !n["flooding"]) r.fail(n, "hazards has neither zones nor flooding", "zones: [...], flooding: FILE, or both");
   if (auto v = n["avoid_visibility_m"]) s.hazards.avoid_visibility_m = r.number_in(v, "hazards.avoid_visibility_m", 0.0, 100.0);
   s.hazards.where = where_of(r, n);
-  const YAML::Node zones = r.child(n, "zones", true);
+  const YAML::Node zones = n["zones"] ? n["zones"] : YAML::Node(YAML::NodeType::Sequence);
   r.expect_sequence(zones, "hazards.zones");
   for (const auto& z : zones) {
     r.expect_map(z, {"name", "deck", "min", "max"}, "a hazard zone");
@@ -424,8 +443,8 @@ void read_motion(const YamlReader& r, const YAML::Node& n, Scene& s) {
     if (!(im.phi_low < im.phi_high)) r.fail(inc, "inclination phi_low_deg is not below phi_high_deg", "phi_low_deg < phi_high_deg");
     if (auto v = inc["lambda"]) im.lambda = table(r, v, "inclination.lambda", kDeg);
   }
-  if (m.source == MotionSourceKind::None && (m.effects.inclination || m.effects.tipping))
-    r.fail(n, "ship-motion effects without a motion source", "a source other than none, or effects: none");
+  if (m.source == MotionSourceKind::None && (m.effects.inclination || m.effects.tipping) && s.hazards.flooding.empty())
+    r.fail(n, "ship-motion effects without a motion source", "a source other than none, hazards.flooding, or effects: none");
 }
 
 void read_cameras(const YamlReader& r, const YAML::Node& n, Scene& s) {
@@ -556,10 +575,10 @@ Scene load_scene(const fs::path& path, const std::string& case_name, const std::
              "a shorter dynamic window_s, or a larger simulation.dt");
     if (im.walking->push_lambda) im.lambda = *im.walking->push_lambda;
   }
+  if (auto v = doc["hazards"]) read_hazards(r, v, s);  // before ship_motion: a flooding is a motion
   if (auto v = doc["ship_motion"]) read_motion(r, v, s);
   if (auto v = doc["imo_simplified"]) read_imo_simplified(r, v, s);
   if (auto v = doc["cameras"]) read_cameras(r, v, s);
-  if (auto v = doc["hazards"]) read_hazards(r, v, s);
   return s;
 }
 

@@ -1,7 +1,9 @@
 # The hazard example (docs/hazards.md): 40 passengers in a lounge leave by its forward exit, the
 # nearer one. Case fire: a fire closes the forward exit corridor 3 s after the alarm, before anyone
 # reaches it; everyone replans to the aft exit. Case smoke: smoke fills the forward corridor
-# instead (visibility 2 m): it stays open and people walk through it slower. Case clear: no hazard.
+# instead (visibility 2 m) at 8 s: who is in it walks on, slower; the others turn back. Case
+# flooding: the ship lists to 10 deg in 20 s and everyone walks slower on the tilted deck. Case
+# clear: no hazard.
 #
 # The deck (deck.obj, written by tools/make-hazard-fire.py): a lounge 24 m x 12 m (x -12..12,
 # y -6..6) with an exit corridor 2 m wide and 10 m long at each end, on the centreline.
@@ -47,6 +49,9 @@ populations:
 ship_motion:
   source: none
 
+# How people walk on a tilted deck (the flooding case's inclination model).
+tilted_walking: ../data/walking-on-tilted-decks.yaml
+
 # The forward exit corridor, where the fire is (fire.csv) or its smoke (smoke.csv).
 hazards:
   zones:
@@ -58,3 +63,6 @@ cases:
     hazards: {timeline: fire.csv}
   smoke:
     hazards: {timeline: smoke.csv}
+  flooding:  # the list grows to 10 deg in 20 s (flooding.csv); the inclination model slows everyone
+    hazards: {flooding: flooding.csv}
+    ship_motion: {source: none, effects: inclination}

@@ -125,7 +125,7 @@ void SessionHost::rebuild_run(std::uint64_t seed) {
   index_groups();
   // A changed sea state stays changed.
   if (scene_.motion.source == scene::MotionSourceKind::Rao && world_.motion)
-    run_->sim.set_motion(std::make_shared<ship::ShiftedMotion>(world_.motion, run_->motion_offset));
+    run_->sim.set_motion(scene::run_motion(scene_, world_, run_->motion_offset));
   avatars_spawned_ = 0;
   for (auto& p : participants_)
     if (p.avatar() >= 0) spawn_avatar(p);
@@ -511,7 +511,7 @@ void SessionHost::set_sea_state(double hs, double tp, double heading_rad) {
   world_.motion = record.motion;
   world_.variance_outside_rao = record.variance_outside_rao;
   // The new sea from the run's own point in the record: the waves change, the clock does not.
-  run_->sim.set_motion(std::make_shared<ship::ShiftedMotion>(world_.motion, run_->motion_offset));
+  run_->sim.set_motion(scene::run_motion(scene_, world_, run_->motion_offset));
 }
 
 bool SessionHost::wants_step() const {

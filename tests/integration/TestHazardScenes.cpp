@@ -2,11 +2,19 @@
 // Recast: a fire closes the nearer exit mid-run, smoke slows a corridor.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
 #include <set>
 
+#include "common/crowd/TiltedWalking.hpp"
 #include "common/hazard/SmokeSpeed.hpp"
 #include "common/scene/ScenarioRun.hpp"
+#include "common/scene/SceneError.hpp"
 #include "common/scene/SceneLoader.hpp"
 
 namespace velos::scene {
@@ -127,6 +135,66 @@ TEST(HazardScenes, TheNextRunOnTheSameWorldStartsWithTheZonesOpen) {
   scene::Run second = make_run(sc, world, 1);
   EXPECT_EQ(second.hazards->state("fwd-corridor"), hazard::ZoneState::Passable);
   EXPECT_TRUE(world.navigation->plan(1, Vec2(0.0, 0.0), Vec2(21.0, 0.0)).has_value());
+}
+
+// The flooding case lists the ship to starboard, 0 to 10 deg over the first 20 s (flooding.csv).
+// Walking forward, everyone walks across the slope: the static-heel table's `across` factor.
+TEST(HazardScenes, AFloodingListSlowsEveryoneAsTheStaticHeelDataSays) {
+  const Scene sc = load_scene(kScene, "flooding", {});
+  const World world = build_world(sc);
+  scene::Run run = make_run(sc, world, sc.seed);
+  const crowd::TiltedWalking data = crowd::load_tilted_walking(std::string(VELOS_SOURCE_DIR) + "/scenes/data/walking-on-tilted-decks.yaml");
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  std::vector<double> at_5, at_10;  // factors of walkers heading within 10 deg of forward
+  double roll_at_20 = 0.0;
+  run_to_end(sc, run, [&](const crowd::Simulation& sim) {
+    const double t0 = sim.time() - sim.dt();  // the tick's factors are from its start
+    if (std::abs(t0 - 20.0) < 1e-9) roll_at_20 = sim.ship().rotation.x();
+    const bool five = std::abs(t0 - 10.0) < 0.5 * sim.dt(), ten = t0 > 20.0 - 1e-9 && t0 < 25.0;
+    if (!five && !ten) return;
+    const crowd::Crowd& cr = sim.crowd();
+    for (std::size_t i = 0; i < cr.size(); ++i) {
+      const Vec2 v = cr.velocity[i];
+      if (cr.status[i] != crowd::AgentStatus::Moving || v.norm() < 0.3 || std::abs(std::atan2(v.y(), v.x())) > 10.0 * kDeg) continue;
+      (five ? at_5 : at_10).push_back(sim.speed_factors()[i]);
+    }
+  });
+  EXPECT_NEAR(roll_at_20, 10.0 * kDeg, 1e-12) << "positive heel is positive roll (starboard down)";
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  ASSERT_GE(at_5.size(), 10u);
+  ASSERT_GE(at_10.size(), 50u);
+  // Within 10 deg of across the slope a walker's own slope is at most atan(tan 10 sin 10) = 1.75
+  // deg up or down (a factor 0.965-1 on the table's): the median sits on the table within 0.01.
+  EXPECT_NEAR(median(at_5), data.across(5.0 * kDeg), 0.01);
+  EXPECT_NEAR(median(at_10), data.across(10.0 * kDeg), 0.01);
+  EXPECT_LT(data.across(10.0 * kDeg), 0.95) << "the data must slow walkers at 10 deg for this test to mean anything";
+  // Each factor: the table's, for a heading within 15 deg of forward (the factor is found from the
+  // heading at the tick's start, the filter above sees the one at its end). The dynamic factor is
+  // 1: a list that grows over 20 s barely accelerates anyone.
+  const double tilt = 10.0 * kDeg, off = 15.0 * kDeg;
+  const double lowest = data.uphill(std::atan(std::tan(tilt) * std::sin(off))) * data.across(tilt);
+  const double highest = data.across(std::atan(std::tan(tilt) * std::cos(off)));
+  for (double f : at_10) {
+    EXPECT_GE(f, lowest - 1e-9);
+    EXPECT_LE(f, highest + 1e-9);
+  }
+}
+
+TEST(HazardScenes, AFloodingFileWithAnAngleOutOfRangeIsRefused) {
+  const auto file = std::filesystem::temp_directory_path() / ("velos-flooding-" + std::to_string(::getpid()) + ".csv");
+  std::ofstream(file) << "t,heel_deg,trim_deg\n0,0,0\n60,35,0\n";
+  try {
+    load_scene(kScene, "flooding", {"hazards.flooding=" + file.string()});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), file.string());
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(std::string(e.what()).find("|heel| <= 30 deg"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(file);
 }
 
 }  // namespace
