@@ -67,6 +67,8 @@ velos_test(test_discovery integration TIMEOUT 120 SOURCES integration/TestDiscov
 add_dependencies(test_discovery velos-server velos-client)
 velos_test(test_security integration TIMEOUT 180 SOURCES integration/TestSecureSession.cpp LIBS velos_client velos_server)
 add_dependencies(test_security velos-server)
+velos_test(test_hazard_session integration TIMEOUT 120 SOURCES integration/TestHazardSession.cpp LIBS velos_client SQLite::SQLite3)
+add_dependencies(test_hazard_session velos-server)
 velos_test(test_resume integration TIMEOUT 240 SOURCES integration/TestResumeSession.cpp LIBS velos_client velos_server)
 add_dependencies(test_resume velos-server)
 

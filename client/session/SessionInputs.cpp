@@ -35,6 +35,8 @@ void SessionInputs::make_writers(bool avatar, bool crew, bool control) {
   if (crew && !crew_) crew_ = std::make_unique<transport::Writer<CrewActionPubSubType>>(participant_, transport::kCrewTopic, transport::kInputWriterQos);
   if (control && !control_)
     control_ = std::make_unique<transport::Writer<SessionControlPubSubType>>(participant_, transport::kControlTopic, transport::kInputWriterQos);
+  if (control && !hazard_)
+    hazard_ = std::make_unique<transport::Writer<HazardInputPubSubType>>(participant_, transport::kHazardTopic, transport::kInputWriterQos);
 }
 
 bool SessionInputs::join(const std::string& name, Role role) {
@@ -51,7 +53,7 @@ bool SessionInputs::join(const std::string& name, Role role) {
 bool SessionInputs::wait_for_server(std::chrono::milliseconds timeout) {
   // Inputs are volatile: one written before the server's reader matched would be lost.
   auto matched = [](const auto& w) { return !w || w->matched() > 0; };
-  return transport::wait_until([&] { return matched(avatar_writer_) && matched(crew_) && matched(control_) && leave_.matched() > 0; },
+  return transport::wait_until([&] { return matched(avatar_writer_) && matched(crew_) && matched(control_) && matched(hazard_) && leave_.matched() > 0; },
                                timeout);
 }
 
@@ -101,6 +103,17 @@ bool SessionInputs::control(ControlKind kind, std::uint64_t count, double a, dou
   c.a(a);
   c.b(b);
   return control_ && control_->write(c);
+}
+
+bool SessionInputs::hazard(const std::string& zone, HazardState state, double speed_factor, double visibility_m) {
+  HazardInput h;
+  h.participant(id_);
+  h.seq(++seq_);
+  h.zone(zone);
+  h.state(state);
+  h.speed_factor(speed_factor);
+  h.visibility_m(visibility_m);
+  return hazard_ && hazard_->write(h);
 }
 
 void SessionInputs::heartbeat(std::uint64_t last_tick) {

@@ -42,6 +42,8 @@ class SessionInputs {
   bool crew(CrewActionKind kind, const std::string& name = {}, double x0 = 0, double y0 = 0, double x1 = 0,
             double y1 = 0, std::int32_t deck = -1);
   bool control(ControlKind kind, std::uint64_t count = 0, double a = 0, double b = 0);
+  /// Sets a hazard zone of the scene (designers; docs/hazards.md). visibility_m 0: clear air.
+  bool hazard(const std::string& zone, HazardState state, double speed_factor = 1.0, double visibility_m = 0.0);
   /// Sends an avatar input as given (no check): for tests of the server's validation.
   bool send(AvatarInput input) { return avatar_writer_ && avatar_writer_->write(input); }
   /// Sends a heartbeat if one is due (every 0.5 s while joined).
@@ -63,6 +65,7 @@ class SessionInputs {
   std::unique_ptr<transport::Writer<AvatarInputPubSubType>> avatar_writer_;
   std::unique_ptr<transport::Writer<CrewActionPubSubType>> crew_;
   std::unique_ptr<transport::Writer<SessionControlPubSubType>> control_;
+  std::unique_ptr<transport::Writer<HazardInputPubSubType>> hazard_;
   std::string key_;
   std::uint32_t id_{0};
   std::int32_t avatar_{-1};

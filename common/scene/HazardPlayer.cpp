@@ -48,6 +48,21 @@ double HazardPlayer::zone_factor(const hazard::ZoneChange& c) const {
   return c.speed_factor * smoke_.factor(k);
 }
 
+std::string HazardPlayer::check(const hazard::ZoneChange& c) const {
+  if (std::none_of(zones_.begin(), zones_.end(), [&](const HazardZone& z) { return z.name == c.zone; })) {
+    std::string names;
+    for (const auto& z : zones_) names += (names.empty() ? "" : ", ") + z.name;
+    return "no hazard zone '" + c.zone.substr(0, 128) + "' in this scene (its zones: " + names + ")";
+  }
+  if (!(c.speed_factor > 0.0 && c.speed_factor <= 1.0)) return "a speed factor outside (0, 1]";
+  if (c.state != ZoneState::Slowed && c.speed_factor != 1.0) return "a speed factor below 1 for a zone that is not slowed";
+  if (!(c.visibility_m > 0.0)) return "a visibility that is not above 0 m";
+  if (c.state == ZoneState::Passable && std::isfinite(c.visibility_m)) return "a visibility for a passable zone (slowed for smoke)";
+  if (c.state == ZoneState::Slowed && c.speed_factor == 1.0 && !std::isfinite(c.visibility_m))
+    return "a slowed zone without a speed factor below 1 or a visibility";
+  return {};
+}
+
 bool HazardPlayer::avoided(const hazard::ZoneChange& c) const {
   return c.state == ZoneState::Slowed && c.visibility_m < avoid_visibility_m_;
 }
@@ -95,8 +110,7 @@ void HazardPlayer::advance(crowd::Simulation& sim) {
   const double now = sim.time() + 0.5 * sim.dt();  // rows due by this tick, whatever the rounding of t
   bool topology = false, speeds = false;
   std::vector<std::size_t> applied;
-  while (next_ < changes_.size() && changes_[next_].t <= now) {
-    const hazard::ZoneChange& c = changes_[next_++];
+  auto apply = [&](const hazard::ZoneChange& c) {
     const auto z = static_cast<std::size_t>(
         std::find_if(current_.begin(), current_.end(), [&](const hazard::ZoneChange& s) { return s.zone == c.zone; }) - current_.begin());
     const bool was_closed = current_[z].state == ZoneState::Impassable, closed = c.state == ZoneState::Impassable;
@@ -118,10 +132,12 @@ void HazardPlayer::advance(crowd::Simulation& sim) {
           cr.status[i] != crowd::AgentStatus::Removed && (cr.position[i].array() >= zone.min.array()).all() &&
           (cr.position[i].array() <= zone.max.array()).all())
         ++rec.inside;
-    if (avoided(c)) rec.speed_factor = zone_factor(c);
     log_.push_back(rec);
     applied.push_back(log_.size() - 1);
-  }
+  };
+  for (const auto& c : live_) apply(c);
+  live_.clear();
+  while (next_ < changes_.size() && changes_[next_].t <= now) apply(changes_[next_++]);
   if (speeds) {
     std::vector<crowd::SpeedZone> slow;
     for (std::size_t z = 0; z < zones_.size(); ++z)

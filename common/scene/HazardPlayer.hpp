@@ -38,6 +38,12 @@ class HazardPlayer {
   /// Applies the rows due by sim.time() and reroutes who must be (their events come with the next
   /// step). Call it before each step (Run::step).
   void advance(crowd::Simulation& sim);
+  /// Why `change` cannot be applied (an unknown zone, a value out of range, as the time table's
+  /// reader refuses them), or empty.
+  [[nodiscard]] std::string check(const hazard::ZoneChange& change) const;
+  /// Applies `change` at the next advance(), before the rows of the time table then due (a live
+  /// session's hazard input). check() it first.
+  void set(const hazard::ZoneChange& change) { live_.push_back(change); }
   /// The navigation was replaced (a live session's blocked area): the zones' doors are in it.
   void set_navigation(nav::DeckNavigation* navigation) { navigation_ = navigation; }
 
@@ -59,6 +65,7 @@ class HazardPlayer {
   nav::DeckNavigation* navigation_;
   std::vector<HazardZone> zones_;
   std::vector<hazard::ZoneChange> changes_;
+  std::vector<hazard::ZoneChange> live_;  ///< set() since the last advance()
   std::size_t next_{0};
   std::vector<hazard::ZoneChange> current_;        ///< by zone: its last row (Passable if none yet)
   std::vector<std::vector<Target>> fallbacks_;     ///< by agent id

@@ -52,6 +52,7 @@ inline const char* event_kind_name(EventKind k) {
     case EventKind::EVENT_FINISHED: return "finished";
     case EventKind::EVENT_REROUTED: return "rerouted";
     case EventKind::EVENT_CUT_OFF: return "cut_off";
+    case EventKind::EVENT_HAZARD_CHANGED: return "hazard_changed";
   }
   return "unknown";
 }

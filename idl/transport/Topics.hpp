@@ -18,6 +18,7 @@ inline constexpr const char* kHeartbeatTopic = "velos/heartbeat";
 inline constexpr const char* kAvatarTopic = "velos/avatar";
 inline constexpr const char* kCrewTopic = "velos/crew";
 inline constexpr const char* kControlTopic = "velos/control";
+inline constexpr const char* kHazardTopic = "velos/hazard";
 
 /// Agents per AgentFrame chunk: 2,000 x 28 B of CDR is 56 KB, under the 64 KB that best-effort
 /// samples must stay below with Fast DDS 2.9 (../shared/TOOLCHAIN.md). The IDL bounds it at 2,048.

@@ -28,6 +28,7 @@ InputIntake::InputIntake(transport::Participant& p, IntakeOptions options)
       avatar_(p, transport::kAvatarTopic, transport::kInputReaderQos),
       crew_(p, transport::kCrewTopic, transport::kInputReaderQos),
       control_(p, transport::kControlTopic, transport::kInputReaderQos),
+      hazard_(p, transport::kHazardTopic, transport::kInputReaderQos),
       notices_(options.max_rate) {}
 
 bool InputIntake::admit(std::uint32_t participant, Clock::time_point now) {
@@ -113,6 +114,7 @@ void InputIntake::poll(Clock::time_point now, const std::vector<ParticipantInfo>
   take_all(avatar_, AvatarInput{});
   take_all(crew_, CrewAction{});
   take_all(control_, SessionControl{});
+  take_all(hazard_, HazardInput{});
   take_all(leave_, Leave{});
   notices_.due(now, rejected);
   std::stable_sort(inputs.begin() + static_cast<std::ptrdiff_t>(joins), inputs.end(), [](const Input& a, const Input& b) {

@@ -75,6 +75,7 @@ class InputIntake {
   transport::Reader<AvatarInputPubSubType> avatar_;
   transport::Reader<CrewActionPubSubType> crew_;
   transport::Reader<SessionControlPubSubType> control_;
+  transport::Reader<HazardInputPubSubType> hazard_;
   std::map<std::uint32_t, app::TokenBucket> buckets_;
   OverRateNotices notices_;
   std::optional<app::TokenBucket> sea_bucket_;

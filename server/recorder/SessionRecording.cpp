@@ -48,6 +48,7 @@ std::vector<unsigned char> cdr_of(const Input& in) {
         else if constexpr (std::is_same_v<T, Leave>) return to_cdr<LeavePubSubType>(v);
         else if constexpr (std::is_same_v<T, AvatarInput>) return to_cdr<AvatarInputPubSubType>(v);
         else if constexpr (std::is_same_v<T, CrewAction>) return to_cdr<CrewActionPubSubType>(v);
+        else if constexpr (std::is_same_v<T, HazardInput>) return to_cdr<HazardInputPubSubType>(v);
         else return to_cdr<SessionControlPubSubType>(v);
       },
       in);
@@ -59,11 +60,12 @@ Input input_of(const std::string& topic, const void* data, int size) {
   if (topic == "velos/avatar") return from_cdr<AvatarInputPubSubType>(data, size);
   if (topic == "velos/crew") return from_cdr<CrewActionPubSubType>(data, size);
   if (topic == "velos/control") return from_cdr<SessionControlPubSubType>(data, size);
+  if (topic == "velos/hazard") return from_cdr<HazardInputPubSubType>(data, size);
   throw std::runtime_error("an input on an unknown topic " + topic);
 }
 
 EventKind kind_of(const std::string& s) {
-  for (int k = 0; k <= static_cast<int>(EventKind::EVENT_CUT_OFF); ++k)
+  for (int k = 0; k <= static_cast<int>(EventKind::EVENT_HAZARD_CHANGED); ++k)
     if (s == transport::event_kind_name(static_cast<EventKind>(k))) return static_cast<EventKind>(k);
   return EventKind::EVENT_REJECTED;
 }

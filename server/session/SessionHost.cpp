@@ -43,7 +43,7 @@ EventKind event_kind(crowd::EventKind k) {
 }  // namespace
 
 const char* topic_of(const Input& input) {
-  static constexpr const char* names[] = {"velos/join", "velos/leave", "velos/avatar", "velos/crew", "velos/control"};
+  static constexpr const char* names[] = {"velos/join", "velos/leave", "velos/avatar", "velos/crew", "velos/control", "velos/hazard"};
   return names[input.index()];
 }
 
@@ -70,6 +70,9 @@ std::string describe(const Input& input) {
             << (in.mode() == AvatarMode::AVATAR_TARGET ? " to " : " at velocity ") << in.x() << " " << in.y();
         } else if constexpr (std::is_same_v<T, CrewAction>) {
           o << "participant " << in.participant() << " crew action " << static_cast<int>(in.kind()) << " " << in.name();
+        } else if constexpr (std::is_same_v<T, HazardInput>) {
+          o << "participant " << in.participant() << " hazard " << in.zone() << " state " << static_cast<int>(in.state())
+            << " factor " << in.speed_factor() << " visibility " << in.visibility_m();
         } else {
           o << "participant " << in.participant() << " control " << static_cast<int>(in.kind()) << " " << in.count()
             << " " << in.a() << " " << in.b();
@@ -216,6 +219,7 @@ void SessionHost::apply(const Input& input) {
           else if constexpr (std::is_same_v<T, Leave>) on_leave(in);
           else if constexpr (std::is_same_v<T, AvatarInput>) on_avatar(in);
           else if constexpr (std::is_same_v<T, CrewAction>) on_crew(in);
+          else if constexpr (std::is_same_v<T, HazardInput>) on_hazard(in);
           else on_control(in);
         },
         input);
@@ -488,6 +492,37 @@ void SessionHost::block_area(const ParticipantInfo& p, const CrewAction& c, bool
   e.subject(b.name);
   std::ostringstream d;
   d << lo.x() << " " << lo.y() << " to " << hi.x() << " " << hi.y() << " on deck " << deck;
+  e.detail(d.str());
+}
+
+void SessionHost::on_hazard(const HazardInput& h) {
+  const ParticipantInfo* p = sender(h.participant(), transport::kHazardTopic);
+  if (!p) return;
+  if (p->role() != Role::ROLE_DESIGNER)
+    return reject_input(h, std::string("only a designer may set a hazard, not a ") + role_name(p->role()));
+  if (!run_->hazards) return reject_input(h, "this scene has no hazard zones (hazards.zones, docs/hazards.md)");
+  if (!std::isfinite(h.speed_factor()) || !std::isfinite(h.visibility_m()))
+    return reject_input(h, "a hazard with a speed factor or visibility that is not a finite number");
+  hazard::ZoneChange c;
+  c.t = run_->sim.time();
+  c.zone = h.zone();
+  switch (h.state()) {
+    case HazardState::HAZARD_PASSABLE: c.state = hazard::ZoneState::Passable; break;
+    case HazardState::HAZARD_SLOWED: c.state = hazard::ZoneState::Slowed; break;
+    case HazardState::HAZARD_IMPASSABLE: c.state = hazard::ZoneState::Impassable; break;
+    default: return reject_input(h, "unknown hazard state " + std::to_string(static_cast<int>(h.state())));
+  }
+  c.speed_factor = h.speed_factor();
+  if (h.visibility_m() > 0.0) c.visibility_m = h.visibility_m();
+  else if (h.visibility_m() < 0.0) return reject_input(h, "a negative visibility: give m > 0, or 0 for clear air");
+  if (std::string why = run_->hazards->check(c); !why.empty()) return reject_input(h, why);
+  run_->hazards->set(c);
+  Event& e = emit(EventKind::EVENT_HAZARD_CHANGED, p->id());
+  e.subject(c.zone);
+  std::ostringstream d;
+  d << hazard::to_string(c.state);
+  if (c.state == hazard::ZoneState::Slowed && c.speed_factor != 1.0) d << ", speed factor " << c.speed_factor;
+  if (std::isfinite(c.visibility_m)) d << ", visibility " << c.visibility_m << " m";
   e.detail(d.str());
 }
 

@@ -20,7 +20,7 @@
 namespace velos::server {
 
 /// Everything a client can ask of the server.
-using Input = std::variant<Join, Leave, AvatarInput, CrewAction, SessionControl>;
+using Input = std::variant<Join, Leave, AvatarInput, CrewAction, SessionControl, HazardInput>;
 
 /// The topic an input came on (velos/join, ...), for messages and the recording.
 [[nodiscard]] const char* topic_of(const Input& input);
@@ -115,6 +115,7 @@ class SessionHost {
   void on_avatar(const AvatarInput& a);
   void on_crew(const CrewAction& c);
   void on_control(const SessionControl& c);
+  void on_hazard(const HazardInput& h);
   void remove(std::uint32_t participant, const char* why);
   /// The lowest id that left kParticipantReuseAfter ago (or before a reset), else a new one.
   [[nodiscard]] std::uint32_t take_participant_id();

@@ -53,12 +53,13 @@ std::optional<server::Input> from_cdr(const std::uint8_t* data, std::size_t size
 }
 
 std::optional<server::Input> input_of(std::uint8_t type, const std::uint8_t* data, std::size_t size) {
-  switch (type % 5) {
+  switch (type % 6) {
     case 0: return from_cdr<JoinPubSubType>(data, size);
     case 1: return from_cdr<LeavePubSubType>(data, size);
     case 2: return from_cdr<AvatarInputPubSubType>(data, size);
     case 3: return from_cdr<CrewActionPubSubType>(data, size);
-    default: return from_cdr<SessionControlPubSubType>(data, size);
+    case 4: return from_cdr<SessionControlPubSubType>(data, size);
+    default: return from_cdr<HazardInputPubSubType>(data, size);
   }
 }
 

@@ -42,6 +42,7 @@ inline constexpr std::uint32_t kSeaRate = 135;
 inline constexpr std::uint32_t kJoinRetry = 136;
 inline constexpr std::uint32_t kJoinRejected = 137;
 inline constexpr std::uint32_t kSoak = 138;
+inline constexpr std::uint32_t kHazardSession = 139;
 inline constexpr std::uint32_t kGatewayBench = 191;
 // The browser tests (tests/web/) take theirs from 150..189.
 inline constexpr std::uint32_t kSessionBench = 190;
