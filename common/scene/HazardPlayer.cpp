@@ -35,6 +35,14 @@ HazardPlayer::HazardPlayer(const Scene& scene, nav::DeckNavigation* navigation, 
   check_.assign(group_names.size(), 0);
 }
 
+void HazardPlayer::set_navigation(nav::DeckNavigation* navigation) {
+  navigation_ = navigation;
+  for (std::size_t z = 0; z < zones_.size(); ++z) {
+    navigation_->set_door_open(zones_[z].name, current_[z].state != ZoneState::Impassable);
+    navigation_->set_door_avoided(zones_[z].name, avoided(current_[z]));
+  }
+}
+
 ZoneState HazardPlayer::state(const std::string& zone) const {
   for (const auto& c : current_)
     if (c.zone == zone) return c.state;

@@ -44,8 +44,9 @@ class HazardPlayer {
   /// Applies `change` at the next advance(), before the rows of the time table then due (a live
   /// session's hazard input). check() it first.
   void set(const hazard::ZoneChange& change) { live_.push_back(change); }
-  /// The navigation was replaced (a live session's blocked area): the zones' doors are in it.
-  void set_navigation(nav::DeckNavigation* navigation) { navigation_ = navigation; }
+  /// The navigation was replaced (a live session's blocked area): the zones' doors are in it, and
+  /// are set to the zones' states (closed, avoided) again.
+  void set_navigation(nav::DeckNavigation* navigation);
 
   [[nodiscard]] const std::vector<HazardRecord>& log() const { return log_; }
   [[nodiscard]] hazard::ZoneState state(const std::string& zone) const;

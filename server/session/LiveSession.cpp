@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <malloc.h>
 #include <thread>
 
 #include "common/app/CliMain.hpp"
@@ -88,8 +87,7 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
   std::uint64_t generation = host.generation();
   Clock::time_point wall0;
   double sim0 = 0.0;
-  auto last_info = Clock::now(), last_commit = Clock::now(), last_trim = Clock::now();
-  double longest_trim_ms = 0.0;
+  auto last_info = Clock::now(), last_commit = Clock::now();
   while (!host.finished() && !stop) {
     const auto now = Clock::now();
     intake.poll(now, host.participants(), inputs, rejected);
@@ -122,13 +120,6 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
     if (rec && now - last_commit > std::chrono::duration<double>(o.checkpoint_every)) {
       recording([&] { rec->checkpoint({host.resets(), host.sim().tick()}, intake.joined_from()); });
       last_commit = now;
-    }
-    // Joins and leaves free memory in the middle of the heap, which glibc keeps resident; given back
-    // every 10 s, the server's resident memory stays where the first minute left it (docs/soak.md).
-    if (now - last_trim > std::chrono::seconds(10)) {
-      malloc_trim(0);
-      last_trim = Clock::now();
-      longest_trim_ms = std::max(longest_trim_ms, std::chrono::duration<double, std::milli>(last_trim - now).count());
     }
     if (!stepped) {  // paused or waiting: idle on the inputs
       anchored = false;
@@ -174,7 +165,6 @@ int run_live_session(SessionHost& host, transport::Participant& participant, con
                st.failed_writes ? ", some writes failed (dropped)" : "");
   std::fprintf(stderr, "velos-server: %llu inputs applied%s\n", static_cast<unsigned long long>(applied),
                rec ? " and recorded" : "");
-  std::fprintf(stderr, "velos-server: freed memory given back every 10 s, at most %.2f ms each time\n", longest_trim_ms);
   if (st.reliable_skipped > 0)
     std::fprintf(stderr, "velos-server: %llu ticks were not sent to a recorder that had fallen behind\n",
                  static_cast<unsigned long long>(st.reliable_skipped));
