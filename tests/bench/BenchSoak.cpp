@@ -388,9 +388,10 @@ int run(const Options& o) {
   }
   const bool long_enough = o.session_s > 120.0;
   // The heap's floor (the lowest RssAnon of each whole minute of the session): where a leak shows,
-  // a join's memory that is never given back. Over the second half the floor may rise at most
-  // kHeapSettled: the leak found before ids were reused (1 KiB a join, 20 joins a minute) raised it
-  // about 100 KiB in 5 minutes; a settled server, 12-20 KiB (docs/soak.md).
+  // a join's memory that is never given back. Over the second half, and not before minute 5 (the
+  // warm-up of the first bursts: docs/soak.md), the floor may rise at most kHeapSettled: the leak
+  // found before ids were reused (1 KiB a join, 20 joins a minute) raised it about 100 KiB in 5
+  // minutes; a settled server, 4-20 KiB. A session of fewer than 8 minutes is not judged on it.
   constexpr long kHeapSettled = 32;  // KiB
   std::vector<long> heap_floor;  // KiB, by minute
   for (const auto& s : rss) {
@@ -400,7 +401,13 @@ int run(const Options& o) {
     if (heap_floor.size() <= minute) heap_floor.resize(minute + 1, std::numeric_limits<long>::max());
     heap_floor[minute] = std::min(heap_floor[minute], s.rss.anon);
   }
-  const long heap_rise = heap_floor.size() >= 4 ? heap_floor.back() - heap_floor[heap_floor.size() / 2] : 0;
+  constexpr std::size_t kSettledFrom = 5;  // minute
+  const bool heap_judged = heap_floor.size() >= 8;
+  long heap_rise = 0;
+  if (!heap_floor.empty()) {
+    const std::size_t from = std::min(heap_floor.size() - 1, std::max(kSettledFrom, heap_floor.size() / 2));
+    heap_rise = heap_floor.back() - heap_floor[from];
+  }
 
   ordered_json j;
   j["session_s"] = o.session_s;
@@ -412,6 +419,7 @@ int run(const Options& o) {
   for (std::size_t k = 0; k < rss.size(); k += 30) series.push_back({std::round(rss[k].t), static_cast<double>(rss[k].rss.total) / 1024.0});
   j["server_heap_floor_kib"] = heap_floor;
   j["server_heap_rise_second_half_kib"] = heap_rise;
+  j["server_heap_rise_judged"] = heap_judged;
   j["server_rss_mib"] = {{"first_minute_max", static_cast<double>(rss_first_minute) / 1024.0},
                          {"after_first_minute_max", static_cast<double>(rss_after) / 1024.0},
                          {"end", static_cast<double>(rss_end) / 1024.0},
@@ -460,7 +468,7 @@ int run(const Options& o) {
   // A short run shares the machine with other tests: its rate and memory are printed, not judged.
   if (!o.quick) {
     if (rates.empty() || worst > o.rate_tolerance) failed.push_back("the tick rate left the tolerance");
-    if (long_enough && heap_rise > kHeapSettled)
+    if (long_enough && heap_judged && heap_rise > kHeapSettled)
       failed.push_back("the server's heap grew by " + std::to_string(heap_rise) + " KiB over the second half of the session (a leak)");
   }
   j["failed_checks"] = failed;
