@@ -248,7 +248,8 @@ class ConditionParser {
 constexpr std::string_view kActions =
     "one of: open door NAME, close door NAME, block area X0 Y0 X1 Y1 [deck D], unblock area X0 Y0 X1 Y1 "
     "[deck D], guide group NAME to X Y [deck D], sound alarm, move VX VY, go to X Y, halt, pause, resume, "
-    "step N, speed S, stop, reset seed N, sea state hs H tp T, heading DEG, leave";
+    "step N, speed S, stop, reset seed N, sea state hs H tp T, heading DEG, "
+    "hazard ZONE passable|slowed|impassable [factor F] [visibility V], leave";
 
 class ActionParser {
  public:
@@ -334,6 +335,42 @@ class ActionParser {
     } else if (v == "heading") {
       a.kind = ActionKind::Heading;
       a.numbers.push_back(number("DEG, the wave heading in degrees", "heading DEG"));
+    } else if (v == "hazard") {
+      const std::string form = "hazard ZONE passable|slowed|impassable [factor F] [visibility V]";
+      a.kind = ActionKind::Hazard;
+      a.name = std::string(word("a hazard zone's name", form));
+      const std::size_t state_at = i_;
+      const std::string_view state = word("passable, slowed or impassable", form);
+      double code = 0.0;
+      if (state == "passable") code = 0.0;
+      else if (state == "slowed") code = 1.0;
+      else if (state == "impassable") code = 2.0;
+      else {
+        i_ = state_at;
+        fail_here("passable, slowed or impassable", form);
+      }
+      double factor = 1.0, visibility = 0.0;
+      bool has_factor = false, has_visibility = false;
+      while (i_ < words_.size()) {
+        const std::string_view k = words_[i_].text;
+        if (k == "factor" && !has_factor) {
+          ++i_;
+          const std::size_t at = i_;
+          factor = positive("F, a speed factor in (0, 1]", form);
+          if (factor > 1.0) {
+            i_ = at;
+            fail_here("F, a speed factor in (0, 1]", form);
+          }
+          has_factor = true;
+        } else if (k == "visibility" && !has_visibility) {
+          ++i_;
+          visibility = positive("V, the visibility in m, > 0", form);
+          has_visibility = true;
+        } else {
+          fail_here("factor F, visibility V or the end of the action", form);
+        }
+      }
+      a.numbers = {code, factor, visibility};
     } else if (v == "leave") {
       a.kind = ActionKind::Leave;
     } else {

@@ -12,7 +12,7 @@
 namespace velos::client::script {
 
 enum class ActionKind { OpenDoor, CloseDoor, BlockArea, UnblockArea, GuideGroup, SoundAlarm, Move, GoTo, Halt,
-                        Pause, Resume, Step, Speed, Stop, Reset, SeaState, Heading, Leave };
+                        Pause, Resume, Step, Speed, Stop, Reset, SeaState, Heading, Hazard, Leave };
 
 /// One `do:` action. What `name` and `numbers` hold depends on `kind`:
 /// - OpenDoor, CloseDoor: name = the door; numbers = {}.
@@ -23,6 +23,8 @@ enum class ActionKind { OpenDoor, CloseDoor, BlockArea, UnblockArea, GuideGroup,
 /// - Step: numbers = {N}, integer = N >= 1 ticks. Reset: numbers = {N}, integer = N, the seed.
 /// - Speed: numbers = {S}, S > 0 (times real time). Heading: numbers = {deg}, the wave heading.
 /// - SeaState: numbers = {hs, tp}, significant wave height in m and peak period in s, both > 0.
+/// - Hazard: name = the zone; numbers = {state (0 passable, 1 slowed, 2 impassable), speed factor
+///   (1 unless given), visibility in m (0: clear air, unless given)}.
 /// - SoundAlarm, Pause, Resume, Stop, Leave: nothing.
 /// `deck` is set only when the action says `deck D` (BlockArea, UnblockArea, GuideGroup).
 struct Action {

@@ -1,9 +1,11 @@
 #include "common/scene/HazardPlayer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <optional>
+#include <stdexcept>
 
 #include "common/scene/Populate.hpp"
 

@@ -184,6 +184,9 @@ TEST(ScriptParse, EveryActionKind) {
       {"reset seed 0", ActionKind::Reset, "", {0}, {}},
       {"sea state hs 2.5 tp 9", ActionKind::SeaState, "", {2.5, 9}, {}},
       {"heading -30", ActionKind::Heading, "", {-30}, {}},
+      {"hazard fwd-corridor impassable", ActionKind::Hazard, "fwd-corridor", {2, 1, 0}, {}},
+      {"hazard corridor slowed visibility 2 factor 0.5", ActionKind::Hazard, "corridor", {1, 0.5, 2}, {}},
+      {"hazard corridor passable", ActionKind::Hazard, "corridor", {0, 1, 0}, {}},
       {"leave", ActionKind::Leave, "", {}, {}},
   };
   for (const Case& c : cases) {
@@ -351,6 +354,11 @@ TEST(ScriptErrors, Actions) {
       {"- do: go 3 4\n", 1, 10, "expected 'to'"},
       {"- do: halt now\n", 1, 12, "found 'now' after the action 'halt'; expected the end of the action"},
       {"- do: pause 2\n", 1, 13, "the end of the action"},
+      {"- do: hazard fwd burning\n", 1, 18, "found 'burning' in 'hazard ZONE passable|slowed|impassable [factor F] [visibility V]'; expected passable"},
+      {"- do: hazard fwd slowed factor 1.5\n", 1, 32, "a speed factor in (0, 1]"},
+      {"- do: hazard fwd slowed visibility 0\n", 1, 36, "the visibility in m, > 0"},
+      {"- do: hazard fwd slowed smoke 2\n", 1, 25, "expected factor F, visibility V or the end of the action"},
+      {"- do: hazard\n", 1, 13, "a hazard zone's name"},
       {"- do: step 0\n", 1, 12, "positive number of ticks"},
       {"- do: step 1.5\n", 1, 12, "an integer"},
       {"- do: step\n", 1, 11, "found the end of the action"},
