@@ -14,3 +14,6 @@
 - wait until: not (finished or paused and running) and (tick>=10 or frames != 0)
 - expect: agents<=100 and moving>0 or interrupted==0 or waiting>1 or events>=0 or participants>1 or rejected==0
 - do: stop
+- do: hazard fwd-corridor impassable
+- do: hazard corridor slowed factor 0.5 visibility 2.5
+- do: hazard corridor passable
