@@ -249,7 +249,7 @@ constexpr std::string_view kActions =
     "one of: open door NAME, close door NAME, block area X0 Y0 X1 Y1 [deck D], unblock area X0 Y0 X1 Y1 "
     "[deck D], guide group NAME to X Y [deck D], sound alarm, move VX VY, go to X Y, halt, pause, resume, "
     "step N, speed S, stop, reset seed N, sea state hs H tp T, heading DEG, "
-    "hazard ZONE passable|slowed|impassable [factor F] [visibility V], leave";
+    "hazard ZONE passable|slowed|impassable [factor F] [visibility V] [water D], leave";
 
 class ActionParser {
  public:
@@ -336,7 +336,7 @@ class ActionParser {
       a.kind = ActionKind::Heading;
       a.numbers.push_back(number("DEG, the wave heading in degrees", "heading DEG"));
     } else if (v == "hazard") {
-      const std::string form = "hazard ZONE passable|slowed|impassable [factor F] [visibility V]";
+      const std::string form = "hazard ZONE passable|slowed|impassable [factor F] [visibility V] [water D]";
       a.kind = ActionKind::Hazard;
       a.name = std::string(word("a hazard zone's name", form));
       const std::size_t state_at = i_;
@@ -349,8 +349,8 @@ class ActionParser {
         i_ = state_at;
         fail_here("passable, slowed or impassable", form);
       }
-      double factor = 1.0, visibility = 0.0;
-      bool has_factor = false, has_visibility = false;
+      double factor = 1.0, visibility = 0.0, water = 0.0;
+      bool has_factor = false, has_visibility = false, has_water = false;
       while (i_ < words_.size()) {
         const std::string_view k = words_[i_].text;
         if (k == "factor" && !has_factor) {
@@ -366,11 +366,15 @@ class ActionParser {
           ++i_;
           visibility = positive("V, the visibility in m, > 0", form);
           has_visibility = true;
+        } else if (k == "water" && !has_water) {
+          ++i_;
+          water = positive("D, the water depth in m, > 0", form);
+          has_water = true;
         } else {
-          fail_here("factor F, visibility V or the end of the action", form);
+          fail_here("factor F, visibility V, water D or the end of the action", form);
         }
       }
-      a.numbers = {code, factor, visibility};
+      a.numbers = {code, factor, visibility, water};
     } else if (v == "leave") {
       a.kind = ActionKind::Leave;
     } else {

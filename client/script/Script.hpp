@@ -24,7 +24,7 @@ enum class ActionKind { OpenDoor, CloseDoor, BlockArea, UnblockArea, GuideGroup,
 /// - Speed: numbers = {S}, S > 0 (times real time). Heading: numbers = {deg}, the wave heading.
 /// - SeaState: numbers = {hs, tp}, significant wave height in m and peak period in s, both > 0.
 /// - Hazard: name = the zone; numbers = {state (0 passable, 1 slowed, 2 impassable), speed factor
-///   (1 unless given), visibility in m (0: clear air, unless given)}.
+///   (1 unless given), visibility in m (0: clear air, unless given), water depth in m (0: dry)}.
 /// - SoundAlarm, Pause, Resume, Stop, Leave: nothing.
 /// `deck` is set only when the action says `deck D` (BlockArea, UnblockArea, GuideGroup).
 struct Action {

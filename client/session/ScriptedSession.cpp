@@ -73,7 +73,7 @@ void ScriptedSession::perform(const script::Action& a) {
     case ActionKind::Reset: ok = client_.control(ControlKind::CONTROL_RESET, a.integer); break;
     case ActionKind::SeaState: ok = client_.control(ControlKind::CONTROL_SEA_STATE, 0, n[0], n[1]); break;
     case ActionKind::Heading: ok = client_.control(ControlKind::CONTROL_HEADING, 0, n[0] * std::numbers::pi / 180.0); break;
-    case ActionKind::Hazard: ok = client_.hazard(a.name, static_cast<HazardState>(static_cast<int>(n[0])), n[1], n[2]); break;
+    case ActionKind::Hazard: ok = client_.hazard(a.name, static_cast<HazardState>(static_cast<int>(n[0])), n[1], n[2], n[3]); break;
     case ActionKind::Leave: client_.leave(); break;
   }
   if (!ok) throw std::runtime_error("could not send '" + a.text + "' to the server");

@@ -39,8 +39,9 @@ class SessionClient {
   bool control(ControlKind kind, std::uint64_t count = 0, double a = 0, double b = 0) {
     return inputs_.control(kind, count, a, b);
   }
-  bool hazard(const std::string& zone, HazardState state, double speed_factor = 1.0, double visibility_m = 0.0) {
-    return inputs_.hazard(zone, state, speed_factor, visibility_m);
+  bool hazard(const std::string& zone, HazardState state, double speed_factor = 1.0, double visibility_m = 0.0,
+              double water_depth_m = 0.0) {
+    return inputs_.hazard(zone, state, speed_factor, visibility_m, water_depth_m);
   }
   /// Sends an avatar input as given (no check): for tests of the server's validation.
   bool send(AvatarInput input) { return inputs_.send(std::move(input)); }

@@ -105,7 +105,7 @@ bool SessionInputs::control(ControlKind kind, std::uint64_t count, double a, dou
   return control_ && control_->write(c);
 }
 
-bool SessionInputs::hazard(const std::string& zone, HazardState state, double speed_factor, double visibility_m) {
+bool SessionInputs::hazard(const std::string& zone, HazardState state, double speed_factor, double visibility_m, double water_depth_m) {
   HazardInput h;
   h.participant(id_);
   h.seq(++seq_);
@@ -113,6 +113,7 @@ bool SessionInputs::hazard(const std::string& zone, HazardState state, double sp
   h.state(state);
   h.speed_factor(speed_factor);
   h.visibility_m(visibility_m);
+  h.water_depth_m(water_depth_m);
   return hazard_ && hazard_->write(h);
 }
 

@@ -43,7 +43,8 @@ class SessionInputs {
             double y1 = 0, std::int32_t deck = -1);
   bool control(ControlKind kind, std::uint64_t count = 0, double a = 0, double b = 0);
   /// Sets a hazard zone of the scene (designers; docs/hazards.md). visibility_m 0: clear air.
-  bool hazard(const std::string& zone, HazardState state, double speed_factor = 1.0, double visibility_m = 0.0);
+  bool hazard(const std::string& zone, HazardState state, double speed_factor = 1.0, double visibility_m = 0.0,
+              double water_depth_m = 0.0);
   /// Sends an avatar input as given (no check): for tests of the server's validation.
   bool send(AvatarInput input) { return avatar_writer_ && avatar_writer_->write(input); }
   /// Sends a heartbeat if one is due (every 0.5 s while joined).

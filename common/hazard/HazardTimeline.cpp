@@ -5,6 +5,7 @@
 #include <fstream>
 #include <map>
 
+#include "common/hazard/WadingSpeed.hpp"
 #include "common/scene/SceneError.hpp"
 
 namespace velos::hazard {
@@ -126,16 +127,18 @@ std::vector<ZoneChange> load_timeline(const std::filesystem::path& path, const s
       if (c.visibility_m <= 0.0) r.fail(vis_at, "visibility_m " + vis + " is not positive", "a visibility in m, > 0");
       if (c.state == ZoneState::Passable) r.fail(vis_at, "a visibility for a passable zone", "state slowed for smoke (its speed follows the visibility)");
     }
-    if (c.state == ZoneState::Slowed && factor.empty() && vis.empty())
-      r.fail(state_at, "a slowed zone without speed_factor or visibility_m", "one of them, or both");
     const auto [water, water_at] = field("water_depth_m");
     if (!water.empty()) {
-      const double depth = r.number(water, water_at, "water_depth_m");
-      if (depth < 0.0) r.fail(water_at, "water_depth_m " + water + " is negative", "a depth in m, >= 0");
-      if (depth > 0.0)
-        r.fail(water_at, "a water depth of " + water + " m: walking in water is not modelled yet (docs/hazards.md)",
-               "an empty water_depth_m or 0; give a speed_factor of state slowed instead");
+      c.water_depth_m = r.number(water, water_at, "water_depth_m");
+      if (c.water_depth_m < 0.0) r.fail(water_at, "water_depth_m " + water + " is negative", "a depth in m, >= 0");
+      if (c.state == ZoneState::Passable && c.water_depth_m > 0.0)
+        r.fail(water_at, "water in a passable zone", "state slowed for water (its speed follows the depth)");
+      if (c.state == ZoneState::Slowed && c.water_depth_m > WadingSpeedLaw{}.deepest)
+        r.fail(water_at, "a slowed zone under " + water + " m of water: walking is modelled to 0.9 m (docs/hazards.md)",
+               "at most 0.9 m, or state impassable");
     }
+    if (c.state == ZoneState::Slowed && factor.empty() && vis.empty() && !(c.water_depth_m > 0.0))
+      r.fail(state_at, "a slowed zone without speed_factor, visibility_m or water_depth_m", "one of them, or more");
     out.push_back(std::move(c));
   }
   if (col.empty()) throw InputError(r.file, r.line, 0, "no header line", std::string("the header ") + kHeader);

@@ -20,13 +20,15 @@ struct ZoneChange {
   ZoneState state{ZoneState::Passable};
   double speed_factor{1.0};  ///< of the walkers' speed inside the zone, before smoke
   double visibility_m{std::numeric_limits<double>::infinity()};  ///< m; infinite: clear air
+  double water_depth_m{0.0};  ///< m of standing water (WadingSpeedLaw); 0: dry
   int line{0};  ///< 1-based, in the file it came from
 };
 
 /// Reads a time table. Every zone it names must be in `zones`; rows may come in any order and are
 /// returned sorted by time (rows of the same time in file order). Throws scene::InputError
 /// (file, line, column, what was expected) on anything else: an unknown zone or state, a value out
-/// of range, a missing column, a water depth (not modelled yet).
+/// of range, a missing column, a water depth deeper than the wading law's data for a zone that is
+/// not impassable.
 std::vector<ZoneChange> load_timeline(const std::filesystem::path& file, const std::vector<std::string>& zones);
 
 }  // namespace velos::hazard

@@ -55,7 +55,7 @@ double HazardPlayer::zone_factor(const hazard::ZoneChange& c) const {
   if (c.state == ZoneState::Impassable) return 0.0;
   if (c.state == ZoneState::Passable) return 1.0;
   const double k = std::isfinite(c.visibility_m) ? hazard::extinction_from_visibility(c.visibility_m) : 0.0;
-  return c.speed_factor * smoke_.factor(k);
+  return c.speed_factor * smoke_.factor(k) * wading_.factor(c.water_depth_m);
 }
 
 std::string HazardPlayer::check(const hazard::ZoneChange& c) const {
@@ -68,8 +68,12 @@ std::string HazardPlayer::check(const hazard::ZoneChange& c) const {
   if (c.state != ZoneState::Slowed && c.speed_factor != 1.0) return "a speed factor below 1 for a zone that is not slowed";
   if (!(c.visibility_m > 0.0)) return "a visibility that is not above 0 m";
   if (c.state == ZoneState::Passable && std::isfinite(c.visibility_m)) return "a visibility for a passable zone (slowed for smoke)";
-  if (c.state == ZoneState::Slowed && c.speed_factor == 1.0 && !std::isfinite(c.visibility_m))
-    return "a slowed zone without a speed factor below 1 or a visibility";
+  if (!(c.water_depth_m >= 0.0)) return "a negative water depth";
+  if (c.state == ZoneState::Passable && c.water_depth_m > 0.0) return "water in a passable zone (slowed for water)";
+  if (c.state == ZoneState::Slowed && c.water_depth_m > wading_.deepest)
+    return "a slowed zone under more than 0.9 m of water (walking is modelled to 0.9 m: impassable)";
+  if (c.state == ZoneState::Slowed && c.speed_factor == 1.0 && !std::isfinite(c.visibility_m) && c.water_depth_m == 0.0)
+    return "a slowed zone without a speed factor below 1, a visibility or a water depth";
   return {};
 }
 

@@ -3,8 +3,8 @@
 /// takes its state. An impassable zone is closed like a door (routes avoid it, its outline is a
 /// wall) and everyone replans; whoever then has no route to their target is sent to the nearest
 /// reachable of their population's fallback targets (event Rerouted), or is cut off (CutOff). A
-/// slowed zone multiplies the speed limit of the walkers inside it by its speed factor and by the
-/// smoke law at its visibility. A zone whose visibility is below the scene's avoid_visibility_m is
+/// slowed zone multiplies the speed limit of the walkers inside it by its speed factor, by the
+/// smoke law at its visibility and by the wading law at its water depth. A zone whose visibility is below the scene's avoid_visibility_m is
 /// avoided: routes go round it while they can, and whoever's route must cross it (not already
 /// inside) goes to a fallback target whose route does not, if one has (event Rerouted).
 #include <cstdint>
@@ -14,6 +14,7 @@
 #include "common/crowd/Simulation.hpp"
 #include "common/hazard/HazardTimeline.hpp"
 #include "common/hazard/SmokeSpeed.hpp"
+#include "common/hazard/WadingSpeed.hpp"
 #include "common/nav/DeckNavigation.hpp"
 #include "common/scene/Scene.hpp"
 
@@ -72,6 +73,7 @@ class HazardPlayer {
   std::vector<std::vector<Target>> fallbacks_;     ///< by agent id
   std::vector<std::uint8_t> check_;                ///< by agent id: see whether it still has a route
   hazard::SmokeSpeedLaw smoke_;
+  hazard::WadingSpeedLaw wading_;
   double avoid_visibility_m_;
   std::vector<HazardRecord> log_;
 };

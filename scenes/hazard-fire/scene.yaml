@@ -3,7 +3,7 @@
 # reaches it; everyone replans to the aft exit. Case smoke: smoke fills the forward corridor
 # instead (visibility 2 m) at 8 s: who is in it walks on, slower; the others turn back. Case
 # flooding: the ship lists to 10 deg in 20 s and everyone walks slower on the tilted deck. Case
-# clear: no hazard.
+# water: 0.3 m of water in the forward corridor. Case clear: no hazard.
 #
 # The deck (deck.obj, written by tools/make-hazard-fire.py): a lounge 24 m x 12 m (x -12..12,
 # y -6..6) with an exit corridor 2 m wide and 10 m long at each end, on the centreline.
@@ -63,6 +63,8 @@ cases:
     hazards: {timeline: fire.csv}
   smoke:
     hazards: {timeline: smoke.csv}
+  water:  # 0.3 m of standing water in the forward corridor: people wade through it, slower
+    hazards: {timeline: water.csv}
   flooding:  # the list grows to 10 deg in 20 s (flooding.csv); the inclination model slows everyone
     hazards: {flooding: flooding.csv}
     ship_motion: {source: none, effects: inclination}

@@ -72,7 +72,7 @@ std::string describe(const Input& input) {
           o << "participant " << in.participant() << " crew action " << static_cast<int>(in.kind()) << " " << in.name();
         } else if constexpr (std::is_same_v<T, HazardInput>) {
           o << "participant " << in.participant() << " hazard " << in.zone() << " state " << static_cast<int>(in.state())
-            << " factor " << in.speed_factor() << " visibility " << in.visibility_m();
+            << " factor " << in.speed_factor() << " visibility " << in.visibility_m() << " water " << in.water_depth_m();
         } else {
           o << "participant " << in.participant() << " control " << static_cast<int>(in.kind()) << " " << in.count()
             << " " << in.a() << " " << in.b();
@@ -501,7 +501,7 @@ void SessionHost::on_hazard(const HazardInput& h) {
   if (p->role() != Role::ROLE_DESIGNER)
     return reject_input(h, std::string("only a designer may set a hazard, not a ") + role_name(p->role()));
   if (!run_->hazards) return reject_input(h, "this scene has no hazard zones (hazards.zones, docs/hazards.md)");
-  if (!std::isfinite(h.speed_factor()) || !std::isfinite(h.visibility_m()))
+  if (!std::isfinite(h.speed_factor()) || !std::isfinite(h.visibility_m()) || !std::isfinite(h.water_depth_m()))
     return reject_input(h, "a hazard with a speed factor or visibility that is not a finite number");
   hazard::ZoneChange c;
   c.t = run_->sim.time();
@@ -513,6 +513,7 @@ void SessionHost::on_hazard(const HazardInput& h) {
     default: return reject_input(h, "unknown hazard state " + std::to_string(static_cast<int>(h.state())));
   }
   c.speed_factor = h.speed_factor();
+  c.water_depth_m = h.water_depth_m();
   if (h.visibility_m() > 0.0) c.visibility_m = h.visibility_m();
   else if (h.visibility_m() < 0.0) return reject_input(h, "a negative visibility: give m > 0, or 0 for clear air");
   if (std::string why = run_->hazards->check(c); !why.empty()) return reject_input(h, why);
@@ -523,6 +524,7 @@ void SessionHost::on_hazard(const HazardInput& h) {
   d << hazard::to_string(c.state);
   if (c.state == hazard::ZoneState::Slowed && c.speed_factor != 1.0) d << ", speed factor " << c.speed_factor;
   if (std::isfinite(c.visibility_m)) d << ", visibility " << c.visibility_m << " m";
+  if (c.water_depth_m > 0.0) d << ", water " << c.water_depth_m << " m";
   e.detail(d.str());
 }
 

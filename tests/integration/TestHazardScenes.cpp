@@ -13,6 +13,7 @@
 
 #include "common/crowd/TiltedWalking.hpp"
 #include "common/hazard/SmokeSpeed.hpp"
+#include "common/hazard/WadingSpeed.hpp"
 #include "common/scene/ScenarioRun.hpp"
 #include "common/scene/SceneError.hpp"
 #include "common/scene/SceneLoader.hpp"
@@ -113,6 +114,19 @@ TEST(HazardScenes, SmokeSlowsTheWalkersInTheCorridorByTheStatedLawAndTurnsTheOth
   ASSERT_FALSE(clear.zone_factors.empty());
   for (const auto& [t, f] : clear.zone_factors) ASSERT_EQ(f, 1.0);
   EXPECT_GT(smoke.last_arrival, clear.last_arrival);
+}
+
+// 0.3 m of water in the forward corridor: walkers there at the wading law's factor, 1 - 0.417 x
+// 0.3 / 0.35 = 0.643; nobody turns back (water is not avoided).
+TEST(HazardScenes, WaterSlowsTheWalkersInTheCorridorByTheWadingLaw) {
+  const Outcome water = run_case("water");
+  ASSERT_EQ(water.arrived, 40u);
+  EXPECT_EQ(water.rerouted, 0u);
+  const double expected = hazard::WadingSpeedLaw{}.factor(0.3);
+  EXPECT_NEAR(expected, 0.6426, 1e-4);
+  ASSERT_FALSE(water.zone_factors.empty());
+  for (const auto& [t, f] : water.zone_factors) ASSERT_DOUBLE_EQ(f, expected) << "at " << t << " s";
+  EXPECT_GT(water.last_arrival, run_case("clear").last_arrival);
 }
 
 TEST(HazardScenes, ARunWithHazardsIsDeterministic) {

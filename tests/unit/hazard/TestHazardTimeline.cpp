@@ -3,6 +3,7 @@
 
 #include "common/hazard/HazardTimeline.hpp"
 #include "common/hazard/SmokeSpeed.hpp"
+#include "common/hazard/WadingSpeed.hpp"
 #include "common/scene/SceneError.hpp"
 #include "tests/support/TempFiles.hpp"
 
@@ -35,8 +36,11 @@ TEST(HazardTimeline, ReadsRowsSortedByTimeKeepingFileOrderForEqualTimes) {
                          "240,stair-fwd,impassable,,,\n"
                          "60, corridor ,slowed,0.5,,0\n"
                          "60,corridor,slowed,,4.0,\n"
-                         "300,corridor,passable,,,\n");
-  ASSERT_EQ(rows.size(), 4u);
+                         "300,corridor,passable,,,\n"
+                         "400,stair-fwd,slowed,,,0.3\n");
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[4].water_depth_m, 0.3);
+  EXPECT_EQ(rows[4].state, ZoneState::Slowed);
   EXPECT_EQ(rows[0].t, 60.0);
   EXPECT_EQ(rows[0].zone, "corridor");
   EXPECT_EQ(rows[0].state, ZoneState::Slowed);
@@ -72,9 +76,10 @@ TEST(HazardTimeline, BadRowsNameTheirLineAndColumn) {
       {"not-a-number", header + "ten,corridor,impassable,,,\n", 2, 1, "not a finite number"},
       {"factor-range", header + "10,corridor,slowed,1.5,,\n", 2, 20, "out of range"},
       {"factor-not-slowed", header + "10,corridor,passable,0.5,,\n", 2, 22, "speed factor below 1"},
-      {"slowed-without-why", header + "10,corridor,slowed,,,\n", 2, 13, "without speed_factor or visibility_m"},
+      {"slowed-without-why", header + "10,corridor,slowed,,,\n", 2, 13, "without speed_factor, visibility_m or water_depth_m"},
       {"zero-visibility", header + "10,corridor,slowed,,0,\n", 2, 21, "not positive"},
-      {"water", header + "10,corridor,slowed,0.5,,0.3\n", 2, 25, "not modelled yet"},
+      {"deep-water", header + "10,corridor,slowed,0.5,,1.2\n", 2, 25, "walking is modelled to 0.9 m"},
+      {"passable-water", header + "10,corridor,passable,,,0.2\n", 2, 24, "water in a passable zone"},
       {"field-count", header + "10,corridor,impassable\n", 2, 0, "3 fields"},
       {"unknown-column", "t,area,state,smoke\n", 1, 14, "unknown column 'smoke'"},
       {"missing-column", "t,state\n", 1, 1, "no column 'area'"},
@@ -102,6 +107,16 @@ TEST(SmokeSpeed, FollowsTheLinearLawAndItsFloor) {
   EXPECT_EQ(law.factor(11.2), 0.1);                          // the floor from K = 11.15 1/m
   EXPECT_EQ(law.factor(100.0), 0.1);
   EXPECT_EQ(extinction_from_visibility(2.0), 1.5);           // S = 3 / K
+}
+
+// Li et al. (2026): 41.7% slower at 0.35 m (the mean of men and women), linear to it, flat after.
+TEST(WadingSpeed, IsLinearToTheMeasuredDepthThenFlat) {
+  const WadingSpeedLaw law;
+  EXPECT_EQ(law.factor(0.0), 1.0);
+  EXPECT_NEAR(law.factor(0.35), 1.0 - (0.386 + 0.448) / 2.0, 1e-12);
+  EXPECT_NEAR(law.factor(0.175), 1.0 - 0.417 / 2.0, 1e-12);
+  EXPECT_EQ(law.factor(0.6), law.factor(0.35));
+  EXPECT_EQ(law.factor(0.9), law.factor(0.35));
 }
 
 }  // namespace
