@@ -7,6 +7,7 @@
 #include <map>
 #include <ostream>
 
+#include "common/io/CsvFields.hpp"
 #include "common/scene/SceneError.hpp"
 
 namespace velos::hazard {
@@ -16,23 +17,7 @@ using scene::InputError;
 namespace {
 
 // A field as FDS or a hand writes it: spaces and double quotes around it are not part of it.
-std::string clean(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r\"");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r\"");
-  return std::string(s.substr(b, e - b + 1));
-}
-
-std::vector<std::string> fields_of(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t from = 0;
-  while (true) {
-    const auto comma = line.find(',', from);
-    out.push_back(clean(std::string_view(line).substr(from, comma == std::string::npos ? std::string::npos : comma - from)));
-    if (comma == std::string::npos) return out;
-    from = comma + 1;
-  }
-}
+std::string clean(std::string_view s) { return io::trim_field(s, /*quotes=*/true); }
 
 bool number(const std::string& s, double& v) {
   std::string_view t = s;
@@ -68,7 +53,7 @@ FdsDevices read_fds_devices(const std::filesystem::path& path) {
   auto header = [&](const char* first, const char* what) {
     if (!std::getline(in, line)) throw InputError(d.file, n + 1, 0, std::string("no ") + what + " row", "FDS's two header rows: units, then device IDs");
     ++n;
-    auto f = fields_of(line);
+    auto f = io::split_fields(line, /*quotes=*/true);
     if (f.empty() || f[0] != first)
       throw InputError(d.file, n, 1, std::string("the ") + what + " row starts with '" + (f.empty() ? "" : f[0]) + "'",
                        std::string("'") + first + "', as FDS writes it");
@@ -83,7 +68,7 @@ FdsDevices read_fds_devices(const std::filesystem::path& path) {
   while (std::getline(in, line)) {
     ++n;
     if (clean(line).empty()) continue;
-    const auto f = fields_of(line);
+    const auto f = io::split_fields(line, /*quotes=*/true);
     if (f.size() != d.ids.size() + 1)
       throw InputError(d.file, n, 0, std::to_string(f.size()) + " fields", std::to_string(d.ids.size() + 1) + " (Time and each device)");
     double t = 0.0;
@@ -113,7 +98,7 @@ std::vector<FdsDeviceMap> read_fds_map(const std::filesystem::path& path) {
     ++n;
     const std::string c = clean(line);
     if (c.empty() || c.front() == '#') continue;
-    const auto f = fields_of(line);
+    const auto f = io::split_fields(line, /*quotes=*/true);
     if (!header) {
       if (f != std::vector<std::string>{"device", "zone", "quantity"})
         throw InputError(file, n, 1, "the header is '" + c + "'", "device,zone,quantity");

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "common/hazard/WadingSpeed.hpp"
+#include "common/io/CsvFields.hpp"
 #include "common/scene/SceneError.hpp"
 
 namespace velos::hazard {
@@ -24,24 +25,6 @@ const char* to_string(ZoneState s) {
 namespace {
 
 constexpr const char* kHeader = "t,area,state,speed_factor,visibility_m,water_depth_m";
-
-std::string trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return std::string(s.substr(b, e - b + 1));
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t from = 0;
-  while (true) {
-    const auto comma = line.find(',', from);
-    out.push_back(trim(std::string_view(line).substr(from, comma == std::string::npos ? std::string::npos : comma - from)));
-    if (comma == std::string::npos) return out;
-    from = comma + 1;
-  }
-}
 
 // The 1-based column of field k of a line split on commas.
 int column_of(const std::string& line, std::size_t k) {
@@ -77,9 +60,9 @@ std::vector<ZoneChange> load_timeline(const std::filesystem::path& path, const s
   std::vector<ZoneChange> out;
   while (std::getline(in, r.text)) {
     ++r.line;
-    const std::string stripped = trim(r.text);
+    const std::string stripped = io::trim_field(r.text);
     if (stripped.empty() || stripped.front() == '#') continue;
-    const auto fields = split(r.text);
+    const auto fields = io::split_fields(r.text);
     if (col.empty()) {
       for (std::size_t k = 0; k < fields.size(); ++k) {
         if (fields[k] != "t" && fields[k] != "area" && fields[k] != "state" && fields[k] != "speed_factor" &&

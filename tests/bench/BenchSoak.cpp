@@ -31,6 +31,7 @@
 #include "idl/transport/Participant.hpp"
 #include "tests/bench/SoakAudit.hpp"
 #include "tests/support/DomainIds.hpp"
+#include "tests/support/ParticipantOn.hpp"
 #include "tests/support/Process.hpp"
 
 using namespace velos;
@@ -81,12 +82,7 @@ Rss rss_of(int pid) {
   return r;
 }
 
-transport::ParticipantOptions on(std::uint32_t domain, const std::string& name) {
-  transport::ParticipantOptions po;
-  po.domain = domain;
-  po.name = name;
-  return po;
-}
+using velos::test::on;
 
 /// A frame as the watching observer got it: the server's tick and its stamp of it.
 struct Seen {

@@ -8,6 +8,7 @@
 
 #include "client/session/SessionClient.hpp"
 #include "tests/support/DomainIds.hpp"
+#include "tests/support/ParticipantOn.hpp"
 #include "tests/support/PollUntil.hpp"
 #include "tests/support/Process.hpp"
 
@@ -20,12 +21,7 @@ namespace {
 
 const std::string kScene = VELOS_SOURCE_DIR "/scenes/hazard-fire";
 
-transport::ParticipantOptions on(std::uint32_t domain, const std::string& name) {
-  transport::ParticipantOptions po;
-  po.domain = domain;
-  po.name = name;
-  return po;
-}
+using velos::test::on;
 
 int count_rows(const std::string& db, const std::string& sql) {
   sqlite3* h = nullptr;

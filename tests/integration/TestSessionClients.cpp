@@ -11,6 +11,7 @@
 #include "client/session/SessionClient.hpp"
 #include "idl/transport/AgentCodes.hpp"
 #include "tests/support/DomainIds.hpp"
+#include "tests/support/ParticipantOn.hpp"
 #include "tests/support/PollUntil.hpp"
 #include "tests/support/Process.hpp"
 
@@ -25,12 +26,7 @@ namespace {
 
 const std::string kScene = VELOS_SOURCE_DIR "/scenes/ropax-deck5-session";
 
-transport::ParticipantOptions on(std::uint32_t domain, const std::string& name) {
-  transport::ParticipantOptions po;
-  po.domain = domain;
-  po.name = name;
-  return po;
-}
+using velos::test::on;
 
 
 const ParticipantInfo* find(const client::SessionClient& c, std::uint32_t id) {

@@ -102,7 +102,7 @@ TEST(SmokeSpeed, FollowsTheLinearLawAndItsFloor) {
   const SmokeSpeedLaw law;
   EXPECT_EQ(law.factor(0.0), 1.0);
   EXPECT_NEAR(law.factor(1.0), 1.0 - 0.057 / 0.706, 1e-15);
-  EXPECT_NEAR(law.factor(1.5), 0.878895184135977, 1e-12);
+  EXPECT_NEAR(law.factor(1.5), 1.0 - 0.057 / 0.706 * 1.5, 1e-15);
   EXPECT_NEAR(law.factor(0.706 / 0.057 * 0.5), 0.5, 1e-12);  // half speed at K = 6.19 1/m
   EXPECT_EQ(law.factor(11.2), 0.1);                          // the floor from K = 11.15 1/m
   EXPECT_EQ(law.factor(100.0), 0.1);
