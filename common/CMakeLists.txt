@@ -3,6 +3,7 @@ add_library(velos_common STATIC)
 target_sources(velos_common PRIVATE
   analysis/Arrivals.cpp
   analysis/BatchStats.cpp
+  analysis/HazardStats.cpp
   analysis/ImoSimplified.cpp
   analysis/RunRecord.cpp
   crowd/Crowd.cpp

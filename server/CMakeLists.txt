@@ -22,9 +22,11 @@ add_library(velos_sim_host STATIC)
 target_sources(velos_sim_host PRIVATE
   recorder/TrajectoryDb.cpp
   report/Gnuplot.cpp
+  report/HazardReport.cpp
   report/Report.cpp
   report/ReportPictures.cpp
   sim/Batch.cpp
+  sim/CaseHazards.cpp
   sim/CaseOutputs.cpp
   sim/RunCommand.cpp
   sim/RunRecordFiles.cpp

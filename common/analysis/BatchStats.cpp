@@ -78,6 +78,7 @@ CaseStats case_stats(const std::vector<RunRecord>& records) {
   }
   s.mii_per_run = static_cast<double>(s.mii_total) * inv_runs;
   s.time_lost_per_agent = agent_count ? lost / static_cast<double>(agent_count) : 0.0;
+  s.hazards = hazard_case_stats(records);
   return s;
 }
 

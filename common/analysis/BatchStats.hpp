@@ -6,6 +6,7 @@
 #include <tuple>
 #include <vector>
 
+#include "common/analysis/HazardStats.hpp"
 #include "common/analysis/RunRecord.hpp"
 
 namespace velos::analysis {
@@ -34,6 +35,8 @@ struct CaseStats {
   std::vector<double> mii_per_bin;
   // Maps, per run: seconds lost and MIIs, by (deck, 1 m cell).
   std::map<std::tuple<std::uint16_t, int, int>, double> loss_per_run, miis_per_run;
+  // What the hazards did (nothing when the case has none).
+  HazardCaseStats hazards;
 };
 
 /// `records` in run order; the result depends only on them, not on how they were computed (in

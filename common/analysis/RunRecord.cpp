@@ -17,18 +17,29 @@ RunObserver::RunObserver(const scene::Scene& scene) : sample_interval_(scene.sam
 void RunObserver::observe(const crowd::Simulation& sim) {
   const crowd::Crowd& c = sim.crowd();
   const double dt = sim.dt();
-  for (const auto& e : sim.events())
-    if (e.kind == crowd::EventKind::MiiStarted) {
-      const std::size_t i = sim.slot_of(e.agent);
-      record_.miis.push_back({e.agent, static_cast<double>(e.tick) * dt, c.deck[i], c.position[i]});
-    }
+  for (const auto& e : sim.events()) {
+    const std::size_t i = sim.slot_of(e.agent);
+    const double t = static_cast<double>(e.tick) * dt;
+    if (e.kind == crowd::EventKind::MiiStarted) record_.miis.push_back({e.agent, t, c.deck[i], c.position[i]});
+    if (e.kind == crowd::EventKind::Rerouted || e.kind == crowd::EventKind::CutOff)
+      record_.hazard_events.push_back({e.agent, t, c.deck[i], c.position[i], e.kind == crowd::EventKind::CutOff});
+  }
+  // Of a walker's speed limit v0 m h (m: the ship's motion's factor, h: the zones'), 1 - m is
+  // lost to the motion and m (1 - h) to the hazards: the two add up to 1 - m h.
   const auto& factor = sim.speed_factors();
+  const auto& zone = sim.zone_factors();
   for (std::size_t i = 0; i < c.size(); ++i) {
-    double lost = 0.0;
+    double lost = 0.0, hazard_lost = 0.0;
     if (c.status[i] == crowd::AgentStatus::Interrupted) lost = dt;
-    else if (c.status[i] == crowd::AgentStatus::Moving) lost = dt * (1.0 - factor[i]);
-    if (lost > 0.0)
-      record_.loss[{c.deck[i], static_cast<int>(std::floor(c.position[i].x())), static_cast<int>(std::floor(c.position[i].y()))}] += lost;
+    else if (c.status[i] == crowd::AgentStatus::Moving) {
+      const double motion = factor[i] / zone[i];
+      lost = dt * (1.0 - motion);
+      hazard_lost = dt * (motion - factor[i]);
+    }
+    const std::tuple<std::uint16_t, int, int> cell{c.deck[i], static_cast<int>(std::floor(c.position[i].x())),
+                                                   static_cast<int>(std::floor(c.position[i].y()))};
+    if (lost > 0.0) record_.loss[cell] += lost;
+    if (hazard_lost > 0.0) record_.hazard_loss[cell] += hazard_lost;
   }
   if (sim.tick() >= next_sample_tick_) {
     for (std::size_t k = 0; k < areas_.size(); ++k) {
@@ -44,7 +55,8 @@ void RunObserver::observe(const crowd::Simulation& sim) {
 }
 
 RunRecord RunObserver::finish(const crowd::Simulation& sim, const std::vector<std::string>& group_names, std::uint64_t seed,
-                              double motion_offset) {
+                              double motion_offset, const scene::HazardPlayer* hazards) {
+  if (hazards) record_.hazard_rows = hazards->log();
   record_.seed = seed;
   record_.motion_offset = motion_offset;
   record_.ticks = sim.tick();

@@ -81,7 +81,7 @@ struct Crowd {
   // Ship-motion effects.
   std::vector<std::uint32_t> mii_count;
   std::vector<double> time_in_mii;     ///< s spent stopped by MIIs, recovery included
-  std::vector<double> time_slowed;     ///< s lost to reduced speed (integral of 1 - speed factor)
+  std::vector<double> time_slowed;     ///< s lost to the ship's motion slowing (integral of 1 - its speed factor; hazard zones not counted)
   std::vector<double> recovered_at;    ///< s: end of the current MII's recovery
   std::vector<std::uint8_t> over_threshold;  ///< a tipping coefficient is above its MII threshold
 

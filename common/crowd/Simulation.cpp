@@ -112,6 +112,7 @@ void Simulation::resize_scratch() {
   const std::size_t n = crowd_.size();
   on_deck_.resize(n, 1);
   speed_factor_.resize(n, 1.0);
+  zone_factor_.resize(n, 1.0);
   severity_.resize(n, 0.0);
   guide_factor_.resize(n, 1.0);
   next_plan_time_.resize(n, 0.0);
@@ -150,6 +151,7 @@ std::uint32_t Simulation::add_avatar(AgentSpec spec) {
     removed_at_.erase(id);
     crowd_.assign(slot, spec);
     speed_factor_[slot] = 1.0;
+    zone_factor_[slot] = 1.0;
     severity_[slot] = 0.0;
     guide_factor_[slot] = 1.0;
     next_plan_time_[slot] = 0.0;
@@ -391,13 +393,18 @@ void Simulation::rebuild_neighbours() {
 }
 
 void Simulation::apply_speed_zones() {
+  if (zone_factors_set_) std::fill(zone_factor_.begin(), zone_factor_.end(), 1.0);
+  zone_factors_set_ = false;
   if (speed_zones_.empty()) return;
   for (std::size_t i = 0; i < crowd_.size(); ++i) {
     if (crowd_.on_stair[i] != kNoStair || crowd_.role[i] == AgentRole::Avatar) continue;
     const Vec2& p = crowd_.position[i];
     for (const SpeedZone& z : speed_zones_)
-      if (z.deck == crowd_.deck[i] && (p.array() >= z.min.array()).all() && (p.array() <= z.max.array()).all())
+      if (z.deck == crowd_.deck[i] && (p.array() >= z.min.array()).all() && (p.array() <= z.max.array()).all()) {
         speed_factor_[i] *= z.factor;
+        zone_factor_[i] *= z.factor;
+        zone_factors_set_ = true;
+      }
   }
 }
 
@@ -714,7 +721,8 @@ void Simulation::commit_and_detect_arrivals() {
   const double t_end = time() + dt;
   for (std::size_t i = 0; i < crowd_.size(); ++i) {
     AgentStatus& st = crowd_.status[i];
-    if (st == AgentStatus::Moving) crowd_.time_slowed[i] += dt * (1.0 - speed_factor_[i]);
+    // The ship's motion's share: a hazard zone's slowing is not the motion's (zone factors > 0).
+    if (st == AgentStatus::Moving) crowd_.time_slowed[i] += dt * (1.0 - speed_factor_[i] / zone_factor_[i]);
     if (st == AgentStatus::Interrupted) crowd_.time_in_mii[i] += dt;
     crowd_.velocity[i] = next_velocity_[i];
     crowd_.position[i] += next_velocity_[i] * dt;

@@ -148,6 +148,9 @@ class Simulation {
   /// Per slot, for the last tick: the factor on max_velocity from the ship's motion and the speed
   /// zones (0..1).
   [[nodiscard]] const std::vector<double>& speed_factors() const { return speed_factor_; }
+  /// Per slot, for the last tick: the speed zones' share of speed_factors() (1 outside every zone),
+  /// so that time lost to the ship's motion and time lost to hazards are told apart.
+  [[nodiscard]] const std::vector<double>& zone_factors() const { return zone_factor_; }
 
  private:
   [[nodiscard]] std::optional<std::uint32_t> reusable_avatar() const;
@@ -203,6 +206,8 @@ class Simulation {
   // Per-tick scratch, one slot per agent.
   std::vector<std::uint8_t> on_deck_;
   std::vector<double> speed_factor_, severity_, guide_factor_;
+  std::vector<double> zone_factor_;
+  bool zone_factors_set_{false};  // zone_factor_ holds a value other than 1
   std::vector<double> deck_z_;  // by deck id
   std::vector<double> next_plan_time_;
   std::vector<Vec2> corner_;  // each one's next route corner this tick (its position if none)

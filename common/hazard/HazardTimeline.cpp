@@ -22,6 +22,12 @@ const char* to_string(ZoneState s) {
   return "?";
 }
 
+std::optional<ZoneState> zone_state_named(std::string_view name) {
+  for (const ZoneState s : {ZoneState::Passable, ZoneState::Slowed, ZoneState::Impassable})
+    if (name == to_string(s)) return s;
+  return std::nullopt;
+}
+
 namespace {
 
 constexpr const char* kHeader = "t,area,state,speed_factor,visibility_m,water_depth_m";
@@ -93,9 +99,7 @@ std::vector<ZoneChange> load_timeline(const std::filesystem::path& path, const s
     }
     c.zone = zone;
     const auto [state, state_at] = field("state");
-    if (state == "passable") c.state = ZoneState::Passable;
-    else if (state == "slowed") c.state = ZoneState::Slowed;
-    else if (state == "impassable") c.state = ZoneState::Impassable;
+    if (const auto s = zone_state_named(state)) c.state = *s;
     else r.fail(state_at, "unknown state '" + state + "'", "passable, slowed or impassable");
     const auto [factor, factor_at] = field("speed_factor");
     if (!factor.empty()) {

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace velos::hazard {
@@ -13,6 +15,8 @@ namespace velos::hazard {
 enum class ZoneState { Passable, Slowed, Impassable };
 
 [[nodiscard]] const char* to_string(ZoneState s);
+/// The state `name` names ("passable", "slowed", "impassable"), or nothing.
+[[nodiscard]] std::optional<ZoneState> zone_state_named(std::string_view name);
 
 struct ZoneChange {
   double t{0.0};  ///< s after the start of the run

@@ -138,7 +138,7 @@ void HazardPlayer::advance(crowd::Simulation& sim) {
     }
     current_[z] = c;
     speeds = true;
-    HazardRecord rec{sim.time(), c.zone, c.state, zone_factor(c), 0, 0, 0};
+    HazardRecord rec{sim.time(), c.zone, c.state, zone_factor(c), avoided(c), 0, 0, 0};
     const crowd::Crowd& cr = sim.crowd();
     const HazardZone& zone = zones_[z];
     for (std::size_t i = 0; i < cr.size(); ++i)

@@ -26,6 +26,7 @@ struct HazardRecord {
   std::string zone;
   hazard::ZoneState state{hazard::ZoneState::Passable};
   double speed_factor{1.0};  ///< what walkers inside get (speed factor x smoke), 0 if impassable
+  bool avoided{false};       ///< slowed by smoke thinner than avoid_visibility_m: routes go round it
   std::size_t inside{0};     ///< people inside the zone then (not arrived)
   std::size_t rerouted{0}, cut_off{0};
 };

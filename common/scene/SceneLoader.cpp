@@ -283,6 +283,9 @@ void read_hazards(const YamlReader& r, const YAML::Node& n, Scene& s) {
     r.expect_map(z, {"name", "deck", "min", "max"}, "a hazard zone");
     HazardZone zone;
     zone.name = r.text(r.child(z, "name", true), "hazard zone name");
+    if (zone.name.empty() || zone.name.find_first_of(",\"\r\n") != std::string::npos)
+      r.fail(z["name"], "hazard zone name '" + zone.name + "' is empty or has a comma, a quote or a line break",
+             "a name that can be a column of the time table and of the batch's CSV files");
     for (const auto& d : s.topology.doors)
       if (d.name == zone.name) r.fail(z, "hazard zone " + zone.name + " has the name of a door or of another zone", "a name of its own");
     zone.deck = known_deck(r, s, r.child(z, "deck", true), "hazard zone deck");

@@ -22,7 +22,7 @@ geometry:
   units: m
   up: z
   decks:
-    - {id: 1, name: Lounge deck, mesh: deck.obj, z: 0.0}
+    - {id: 1, name: Lounge deck, mesh: deck.obj, z: 6.0}
 
 topology:
   areas:

@@ -13,6 +13,7 @@
 
 #include "common/math/Random.hpp"
 #include "server/report/Gnuplot.hpp"
+#include "server/report/HazardReport.hpp"
 #include "server/report/HtmlEscape.hpp"
 #include "server/report/ReportPictures.hpp"
 #include "server/sim/RunCommand.hpp"
@@ -92,27 +93,29 @@ int write_report(const fs::path& dir, const ReportOptions& options) {
                  "') ? $2 : NaN):3 with lines lw 2 title '" + c + ": " + a + "'";
     plot(out, "density", "set title 'Density in the measurement areas (mean over runs)'\nset xlabel 'time (s)'\nset ylabel 'persons per m^2'\nplot " + lines + "\n");
   }
+  // Pictures and maps of an earlier report of this folder go: a report shows only what it made.
+  for (const auto& e : fs::directory_iterator(out)) {
+    const std::string n = e.path().filename().string();
+    for (const char* made : {"still_", "heat_", "run_", "hazard_map_", "loss_map_"})
+      if (n.rfind(made, 0) == 0) fs::remove(e.path());
+  }
   // Maps: where people lost time to the ship's motion, and where the MIIs happened.
   std::vector<std::string> maps;
   for (const auto& c : cases) {
     if (fs::file_size(dir / c / "loss_map.csv") < 40) continue;  // header only: nothing lost
     plot(out, "loss_map_" + c,
          "set title \"Case " + c + ": where people lost time to the ship's motion, and the MIIs\"\nset xlabel 'x (m, forward)'\n"
-         "set ylabel 'y (m, to port)'\nset size ratio -1\nset cblabel 's lost per run in each 1 m cell'\nset palette defined (0 '#fff5eb', 1 '#fd8d3c', 2 '#7f2704')\n"
-         "plot " + data(c, "loss_map.csv") + " using ($2+0.5):($3+0.5):4 with points pt 5 ps 1.2 lc palette title 'time lost', " +
+         "set ylabel 'y (m, to port)'\nset size ratio -1\nset cblabel 's lost per run in each 1 m cell'\nset palette defined (0 '#fff5eb', 1 '#fd8d3c', 2 '#7f2704')\n" +
+             gnuplot_zone_objects(read_reported_zones(dir / c)) + "plot " + data(c, "loss_map.csv") + " using ($2+0.5):($3+0.5):4 with points pt 5 ps 1.2 lc palette title 'time lost', " +
              data(c, "mii_map.csv") + " using ($2+0.5):($3+0.5):($4>0?0.6+sqrt($4):0) with points pt 6 ps variable lc rgb 'black' title 'MIIs'\n");
     maps.push_back(c);
   }
+  const std::vector<std::string> hazard_maps = plot_hazard_maps(dir, out, cases);
 
   // Pictures of one run per case: the batch's first (the same people in every case), run again
   // from the scene the batch names; or the session's recording.
   std::map<std::string, CasePictures> pictures;
   std::string pictures_note;
-  // Pictures of an earlier report of this folder go: a report shows only what it made.
-  for (const auto& e : fs::directory_iterator(out)) {
-    const std::string n = e.path().filename().string();
-    if (n.rfind("still_", 0) == 0 || n.rfind("heat_", 0) == 0 || n.rfind("run_", 0) == 0) fs::remove(e.path());
-  }
   if (options.pictures) {
     const std::string recording = batch.value("session_recording", std::string());
     const std::string scene_file = batch.value("scene_file", std::string());
@@ -168,6 +171,7 @@ int write_report(const fs::path& dir, const ReportOptions& options) {
     h << row;
   }
   h << "</table>";
+  h << hazard_section(summary, cases);
   // Against the reference paper (section 4), for its example.
   if (summary["cases"].contains("still") && summary["cases"].contains("inclination") && summary["cases"].contains("tipping")) {
     const double s = summary["cases"]["still"]["total_travel_time_s"]["mean"];
@@ -257,6 +261,9 @@ int write_report(const fs::path& dir, const ReportOptions& options) {
   figure("density", "Density over time in each measurement area");
   figure("mii_over_time", "MIIs over time");
   for (const auto& c : maps) figure("loss_map_" + c, "Where people lost time to the ship's motion, and where the MIIs happened: case " + c);
+  for (const auto& c : hazard_maps)
+    figure("hazard_map_" + c, "Case " + c + ": the hazard zones (red impassable, purple avoided for smoke, orange slowed), the time lost to "
+                              "their slowing, where people were rerouted (green) and cut off (black)");
   h << "</body></html>\n";
   std::ofstream f(dir / "report.html", std::ios::binary);
   f << h.str();

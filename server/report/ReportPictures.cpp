@@ -10,6 +10,7 @@
 
 #include "common/nav/Polygon.hpp"
 #include "render/gl/Renderer.hpp"
+#include "server/report/HazardReport.hpp"
 #include "render/output/VideoWriter.hpp"
 #include "render/scene/Camera.hpp"
 #include "render/timeline/Capture.hpp"
@@ -141,6 +142,104 @@ void draw_maps(Image& im, render::Renderer& r, const render::DeckModel& model, c
   text.draw(im, x0, y0 + 14 + text.line_height(), buf, Rgb{20, 20, 20});
 }
 
+Rgb hex_colour(const char* hex) {
+  unsigned r = 0, g = 0, b = 0;
+  std::sscanf(hex, "#%02x%02x%02x", &r, &g, &b);
+  return Rgb{static_cast<std::uint8_t>(r), static_cast<std::uint8_t>(g), static_cast<std::uint8_t>(b)};
+}
+
+/// Where people were rerouted and cut off: deck,x_m,y_m,rerouted_per_run,cut_off_per_run rows.
+struct EventCell {
+  std::uint16_t deck;
+  double x, y, rerouted, cut_off;
+};
+std::vector<EventCell> read_event_cells(const fs::path& file) {
+  std::vector<EventCell> cells;
+  std::ifstream f(file);
+  std::string line;
+  std::getline(f, line);
+  while (std::getline(f, line)) {
+    EventCell c{};
+    unsigned deck = 0;
+    if (std::sscanf(line.c_str(), "%u,%lf,%lf,%lf,%lf", &deck, &c.x, &c.y, &c.rerouted, &c.cut_off) == 5) {
+      c.deck = static_cast<std::uint16_t>(deck);
+      cells.push_back(c);
+    }
+  }
+  return cells;
+}
+
+/// The hazard zones outlined in the colour of their worst state and named, the seconds lost to
+/// their slowing as blue cells, and where people were rerouted (green rings) and cut off (black
+/// crosses).
+void draw_hazards(Image& im, render::Renderer& r, const render::DeckModel& model, const std::vector<ReportedZone>& zones,
+                  const std::vector<Cell>& loss, const std::vector<EventCell>& events) {
+  auto project = [&](unsigned deck, double x, double y) {
+    const double z = model.deck_z.count(static_cast<std::uint16_t>(deck)) ? model.deck_z.at(static_cast<std::uint16_t>(deck)) : 0.0;
+    return r.project(Vec3(x, y, z));
+  };
+  double max_loss = 0;
+  for (const auto& c : loss) max_loss = std::max(max_loss, c.value);
+  for (const auto& c : loss) {
+    const auto a = project(c.deck, c.x, c.y), b = project(c.deck, c.x + 1, c.y + 1);
+    if (!a || !b) continue;
+    const double u = max_loss > 0 ? c.value / max_loss : 0;
+    const Rgb blue{static_cast<std::uint8_t>(std::lround(222 - 214 * u)), static_cast<std::uint8_t>(std::lround(235 - 187 * u)),
+                   static_cast<std::uint8_t>(std::lround(247 - 140 * u))};
+    im.fill(static_cast<int>(std::min(a->x(), b->x())), static_cast<int>(std::min(a->y(), b->y())),
+            static_cast<int>(std::ceil(std::max(a->x(), b->x()))), static_cast<int>(std::ceil(std::max(a->y(), b->y()))), blue, 0.85);
+  }
+  render::TextPainter text(std::max(12, im.height / 45));
+  for (const auto& z : zones) {
+    const auto a = project(z.deck, z.x_min, z.y_min), b = project(z.deck, z.x_max, z.y_max);
+    if (!a || !b) continue;
+    const int x0 = static_cast<int>(std::min(a->x(), b->x())), x1 = static_cast<int>(std::ceil(std::max(a->x(), b->x())));
+    const int y0 = static_cast<int>(std::min(a->y(), b->y())), y1 = static_cast<int>(std::ceil(std::max(a->y(), b->y())));
+    const Rgb colour = hex_colour(zone_colour(z.worst_state));
+    im.fill(x0, y0, x1, y1, colour, 0.55);  // over the door the plan draws for it (green: open at t = 0)
+    for (int w = 0; w < 3; ++w) {  // a 3 px outline
+      im.fill(x0 - w, y0 - w, x1 + w, y0 - w + 1, colour, 1.0);
+      im.fill(x0 - w, y1 + w - 1, x1 + w, y1 + w, colour, 1.0);
+      im.fill(x0 - w, y0 - w, x0 - w + 1, y1 + w, colour, 1.0);
+      im.fill(x1 + w - 1, y0 - w, x1 + w, y1 + w, colour, 1.0);
+    }
+    const std::string label = z.name + " (" + z.worst_state +
+                              (z.unavailable_from.empty() ? "" : " from " + z.unavailable_from.substr(0, z.unavailable_from.find('.') + 2) + " s") + ")";
+    const int lx = x1 + 8, ly = (y0 + y1) / 2;  // beside the zone, on a light box
+    im.fill(lx - 4, ly - text.line_height(), lx + text.width(label) + 4, ly + 6, Rgb{255, 255, 255}, 0.85);
+    text.draw(im, lx, ly, label, colour);
+  }
+  double max_events = 0;
+  for (const auto& e : events) max_events = std::max({max_events, e.rerouted, e.cut_off});
+  for (const auto& e : events) {
+    const auto a = project(e.deck, e.x, e.y), b = project(e.deck, e.x + 1, e.y + 1);
+    if (!a || !b) continue;
+    const Eigen::Vector2d centre = (*a + *b) / 2;
+    const double cell_px = std::abs(b->x() - a->x());
+    if (e.rerouted > 0) {
+      const double radius = std::max(2.0, cell_px * 0.5 * std::sqrt(e.rerouted / std::max(max_events, 1e-9)));
+      for (int y = static_cast<int>(centre.y() - radius - 2); y <= static_cast<int>(centre.y() + radius + 2); ++y)
+        for (int x = static_cast<int>(centre.x() - radius - 2); x <= static_cast<int>(centre.x() + radius + 2); ++x)
+          if (std::abs(std::hypot(x - centre.x(), y - centre.y()) - radius) < 1.0) im.blend(x, y, Rgb{26, 150, 65}, 0.95);
+    }
+    if (e.cut_off > 0) {
+      const int arm = static_cast<int>(std::max(3.0, cell_px * 0.4));
+      for (int k = -arm; k <= arm; ++k)
+        for (int w = 0; w < 2; ++w) {
+          im.blend(static_cast<int>(centre.x()) + k, static_cast<int>(centre.y()) + k + w, Rgb{0, 0, 0}, 1.0);
+          im.blend(static_cast<int>(centre.x()) + k, static_cast<int>(centre.y()) - k + w, Rgb{0, 0, 0}, 1.0);
+        }
+    }
+  }
+  const int x0 = 10, y0 = im.height - 3 * text.line_height() - 20;
+  im.fill(x0, y0, x0 + 520, im.height - 10, Rgb{255, 255, 255}, 0.85);
+  text.draw(im, x0 + 8, y0 + text.line_height() + 2, "zones: red impassable, purple avoided (smoke), orange slowed", Rgb{20, 20, 20});
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "blue cells: s lost to the zones per run (up to %.2f)", max_loss);
+  text.draw(im, x0 + 8, y0 + 2 * text.line_height() + 4, buf, Rgb{20, 20, 20});
+  text.draw(im, x0 + 8, y0 + 3 * text.line_height() + 6, "green rings: rerouted; black crosses: cut off", Rgb{20, 20, 20});
+}
+
 }  // namespace
 
 CasePictures draw_case_pictures(const fs::path& run, const fs::path& case_dir, const fs::path& out, const std::string& name, bool video) {
@@ -161,13 +260,17 @@ CasePictures draw_case_pictures(const fs::path& run, const fs::path& case_dir, c
     render::write_png(r.render(state, top.pose(model, state, double(kWidth) / kHeight)), out / pics.still);
 
     const auto loss = read_cells(case_dir / "loss_map.csv"), miis = read_cells(case_dir / "mii_map.csv");
-    if (!loss.empty() || !miis.empty()) {
+    const auto zones = read_reported_zones(case_dir);
+    const bool hazard_seen = std::any_of(zones.begin(), zones.end(), [](const ReportedZone& z) { return z.worst_state != "passable"; });
+    if (!loss.empty() || !miis.empty() || hazard_seen) {
       render::ViewState plan = tl.at(tl.begin());
       plan.bodies.clear();
       plan.labels.clear();
       plan.ship_rotation = plan.ship_translation = Vec3::Zero();
       Image im = r.render(plan, top.pose(model, plan, double(kWidth) / kHeight), false);
-      draw_maps(im, r, model, loss, miis);
+      if (!zones.empty())
+        draw_hazards(im, r, model, zones, read_cells(case_dir / "hazard_loss_map.csv"), read_event_cells(case_dir / "hazard_event_map.csv"));
+      if (!loss.empty() || !miis.empty()) draw_maps(im, r, model, loss, miis);
       pics.heat_map = "heat_" + name + ".png";
       render::write_png(im, out / pics.heat_map);
     }

@@ -20,6 +20,7 @@
 #include "common/scene/ScenarioRun.hpp"
 #include "common/scene/SceneError.hpp"
 #include "common/scene/SceneLoader.hpp"
+#include "server/sim/CaseHazards.hpp"
 #include "server/sim/CaseOutputs.hpp"
 
 namespace velos::server {
@@ -168,7 +169,7 @@ int run_batch(const BatchOptions& o) {
         analysis::RunObserver observer(scenes[c]);
         scene::run_to_end(scenes[c], run, [&](const crowd::Simulation& sim) { observer.observe(sim); });
         agent_steps += run.sim.tick() * run.sim.crowd().size();
-        slots[k] = observer.finish(run.sim, run.group_names, seed, run.motion_offset);
+        slots[k] = observer.finish(run.sim, run.group_names, seed, run.motion_offset, run.hazards.get());
       } catch (const std::exception& e) {
         std::lock_guard lock(error_mutex);
         if (error.empty()) error = e.what();
@@ -205,6 +206,7 @@ int run_batch(const BatchOptions& o) {
   for (std::size_t c = 0; c < cases.size(); ++c) {
     const std::string name = cases[c].empty() ? "base" : cases[c];
     write_raw_records(o.out / "raw" / name, results[c]);
+    write_case_hazards(o.out / "raw" / name / "hazards.json", case_hazards(scenes[c]));
   }
   if (!sharded) write_case_outputs(o.out, base.name, cases);
 
@@ -269,6 +271,8 @@ int merge_batches(const std::vector<fs::path>& shards, const fs::path& out) {
     std::vector<IndexedRun> ordered;
     for (auto& [run, rec] : runs) ordered.emplace_back(run, std::move(rec));
     write_raw_records(out / "raw" / name, ordered);
+    if (fs::exists(shards.front() / "raw" / name / "hazards.json"))
+      fs::copy_file(shards.front() / "raw" / name / "hazards.json", out / "raw" / name / "hazards.json", fs::copy_options::overwrite_existing);
   }
   nlohmann::ordered_json meta = batch_json(first["scene"].get<std::string>(), first.value("scene_file", std::string()),
                                            first.value("overrides", nlohmann::json::array()), cases,

@@ -40,7 +40,7 @@ int run_once(const RunOptions& o) {
   db.write_sample(run.sim);
   db.close();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const analysis::RunRecord rec = observer.finish(run.sim, run.group_names, seed, run.motion_offset);
+  const analysis::RunRecord rec = observer.finish(run.sim, run.group_names, seed, run.motion_offset, run.hazards.get());
   const auto stats = analysis::travel_time_stats(rec.arrivals);
 
   {

@@ -72,6 +72,9 @@ void write_raw_records(const fs::path& dir, const std::vector<IndexedRun>& runs)
   auto mii = open_out(dir / "miis.csv", "run,agent,t,deck,x,y");
   auto loss = open_out(dir / "loss.csv", "run,deck,ix,iy,seconds");
   auto dens = open_out(dir / "density.csv", "run,area,area_m2,sample,density");
+  auto hz = open_out(dir / "hazards.csv", "run,t,zone,state,speed_factor,avoided,inside,rerouted,cut_off");
+  auto hz_events = open_out(dir / "hazard_events.csv", "run,agent,t,deck,x,y,event");
+  auto hz_loss = open_out(dir / "hazard_loss.csv", "run,deck,ix,iy,seconds");
   for (const auto& [run, r] : runs) {
     runs_csv << run << ',' << r.seed << ',' << g17(r.motion_offset) << ',' << r.ticks << ',' << g17(r.sim_time) << ','
              << g17(r.sample_interval) << ',' << r.arrivals.size() << '\n';
@@ -85,8 +88,16 @@ void write_raw_records(const fs::path& dir, const std::vector<IndexedRun>& runs)
     for (const auto& d : r.densities)
       for (std::size_t k = 0; k < d.density.size(); ++k)
         dens << run << ',' << d.area << ',' << g17(d.area_m2) << ',' << k << ',' << g17(d.density[k]) << '\n';
+    for (const auto& h : r.hazard_rows)
+      hz << run << ',' << g17(h.t) << ',' << h.zone << ',' << hazard::to_string(h.state) << ',' << g17(h.speed_factor) << ',' << (h.avoided ? 1 : 0) << ',' << h.inside
+         << ',' << h.rerouted << ',' << h.cut_off << '\n';
+    for (const auto& e : r.hazard_events)
+      hz_events << run << ',' << e.agent << ',' << g17(e.t) << ',' << e.deck << ',' << g17(e.at.x()) << ',' << g17(e.at.y()) << ','
+                << (e.cut_off ? "cut_off" : "rerouted") << '\n';
+    for (const auto& [cell, s] : r.hazard_loss)
+      hz_loss << run << ',' << std::get<0>(cell) << ',' << std::get<1>(cell) << ',' << std::get<2>(cell) << ',' << g17(s) << '\n';
   }
-  for (auto* f : {&runs_csv, &arr, &mii, &loss, &dens})
+  for (auto* f : {&runs_csv, &arr, &mii, &loss, &dens, &hz, &hz_events, &hz_loss})
     if (!*f) throw std::runtime_error("cannot write the raw records in " + dir.string());
 }
 
@@ -141,6 +152,44 @@ std::vector<IndexedRun> read_raw_records(const fs::path& dir) {
     for (auto& d : r.densities)
       if (d.area == area) d.density.push_back(num(dens, i, 4));
   }
+  // Hazards: files a batch made before them does not have.
+  auto optional_rows = [&](const char* name, std::size_t fields) { return fs::exists(dir / name) ? read_rows(dir / name, fields) : Rows{}; };
+  auto count = [](const Rows& rows, std::size_t i, std::size_t col) {
+    const std::string& s = rows.rows[i][col];
+    if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
+      throw std::runtime_error(rows.file.string() + ":" + std::to_string(rows.lines[i]) + ": '" + s + "' is not a count");
+    return static_cast<std::size_t>(std::stoull(s));
+  };
+  const Rows hz = optional_rows("hazards.csv", 9);
+  for (std::size_t i = 0; i < hz.rows.size(); ++i) {
+    scene::HazardRecord h;
+    h.t = num(hz, i, 1);
+    h.zone = hz.rows[i][2];
+    const auto state = hazard::zone_state_named(hz.rows[i][3]);
+    if (!state) throw std::runtime_error(hz.file.string() + ":" + std::to_string(hz.lines[i]) + ": '" + hz.rows[i][3] + "' is not a zone state");
+    h.state = *state;
+    h.speed_factor = num(hz, i, 4);
+    const std::size_t avoided = count(hz, i, 5);
+    if (avoided > 1) throw std::runtime_error(hz.file.string() + ":" + std::to_string(hz.lines[i]) + ": avoided is " + std::to_string(avoided) + ", not 0 or 1");
+    h.avoided = avoided == 1;
+    h.inside = count(hz, i, 6);
+    h.rerouted = count(hz, i, 7);
+    h.cut_off = count(hz, i, 8);
+    record(hz, i).hazard_rows.push_back(std::move(h));
+  }
+  const Rows hz_events = optional_rows("hazard_events.csv", 7);
+  for (std::size_t i = 0; i < hz_events.rows.size(); ++i) {
+    const std::string& kind = hz_events.rows[i][6];
+    if (kind != "rerouted" && kind != "cut_off")
+      throw std::runtime_error(hz_events.file.string() + ":" + std::to_string(hz_events.lines[i]) + ": '" + kind + "' is not rerouted or cut_off");
+    record(hz_events, i).hazard_events.push_back({static_cast<std::uint32_t>(count(hz_events, i, 1)), num(hz_events, i, 2),
+                                                  static_cast<std::uint16_t>(count(hz_events, i, 3)),
+                                                  Vec2(num(hz_events, i, 4), num(hz_events, i, 5)), kind == "cut_off"});
+  }
+  const Rows hz_loss = optional_rows("hazard_loss.csv", 5);
+  for (std::size_t i = 0; i < hz_loss.rows.size(); ++i)
+    record(hz_loss, i).hazard_loss[{static_cast<std::uint16_t>(num(hz_loss, i, 1)), static_cast<int>(num(hz_loss, i, 2)),
+                                    static_cast<int>(num(hz_loss, i, 3))}] = num(hz_loss, i, 4);
   std::vector<IndexedRun> out;
   for (auto& [run, r] : by_run) out.emplace_back(run, std::move(r));
   return out;

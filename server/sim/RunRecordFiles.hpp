@@ -1,6 +1,8 @@
 #pragma once
 /// The raw records of a batch's runs, one folder per case (`raw/CASE/`): runs.csv, arrivals.csv,
-/// miis.csv, loss.csv, density.csv, each with a `run` column, rows in run order. Numbers are
+/// miis.csv, loss.csv, density.csv, and for hazards hazards.csv, hazard_events.csv and
+/// hazard_loss.csv (absent from batches made before them: read as none), each with a `run`
+/// column, rows in run order. Numbers are
 /// written with 17 significant digits so that reading them back gives the same doubles: a merge
 /// of shards computes exactly what one batch computes.
 #include <cstdint>

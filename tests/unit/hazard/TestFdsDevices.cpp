@@ -64,7 +64,9 @@ TEST(FdsDevices, EachZoneTakesItsWorstDeviceAndARowWhenItsStateChanges) {
     EXPECT_EQ(back[k].zone, rows[k].zone);
     EXPECT_EQ(back[k].state, rows[k].state);
     EXPECT_EQ(std::isfinite(back[k].visibility_m), std::isfinite(rows[k].visibility_m));
-    if (std::isfinite(rows[k].visibility_m)) EXPECT_NEAR(back[k].visibility_m, rows[k].visibility_m, 1e-3 * rows[k].visibility_m);
+    if (std::isfinite(rows[k].visibility_m)) {
+      EXPECT_NEAR(back[k].visibility_m, rows[k].visibility_m, 1e-3 * rows[k].visibility_m);
+    }
   }
 }
 

@@ -87,7 +87,9 @@ TEST(HazardTimeline, BadRowsNameTheirLineAndColumn) {
   for (const auto& c : cases) {
     const InputError e = load_error(c.name, c.text);
     EXPECT_EQ(e.line(), c.line) << c.name << ": " << e.what();
-    if (c.column > 0) EXPECT_EQ(e.column(), c.column) << c.name << ": " << e.what();
+    if (c.column > 0) {
+      EXPECT_EQ(e.column(), c.column) << c.name << ": " << e.what();
+    }
     EXPECT_TRUE(test::mentions(e, c.says)) << c.name << ": " << e.what();
   }
 }
