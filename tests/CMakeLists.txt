@@ -41,6 +41,8 @@ include(unit/demographics/tests.cmake OPTIONAL)
 velos_test(test_hazard unit SOURCES unit/hazard/TestHazardTimeline.cpp unit/hazard/TestFdsDevices.cpp LIBS velos_common)
 velos_test(test_hazard_scenes integration SOURCES integration/TestHazardScenes.cpp LIBS velos_common)
 velos_test(test_hazard_stats unit SOURCES unit/hazard/TestHazardStats.cpp LIBS velos_sim_host)
+velos_test(test_hazard_batch integration SOURCES integration/TestHazardBatch.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_hazard_batch velos-sim)
 velos_test(test_idl unit SOURCES unit/idl/TestWireTypes.cpp unit/idl/TestTopicQos.cpp LIBS velos_idl velos_dds)
 velos_test(test_server unit SOURCES unit/server/TestWireConvert.cpp unit/server/TestSessionHost.cpp unit/server/TestRecordingDamage.cpp
   unit/server/TestOverRateNotices.cpp

@@ -30,6 +30,7 @@
 #include "common/crowd/behaviours/Wander.hpp"
 #include "common/math/Angle.hpp"
 #include "common/math/Random.hpp"
+#include "common/nav/Polygon.hpp"
 #include "common/ship/Tipping.hpp"
 
 namespace velos::crowd {
@@ -400,7 +401,8 @@ void Simulation::apply_speed_zones() {
     if (crowd_.on_stair[i] != kNoStair || crowd_.role[i] == AgentRole::Avatar) continue;
     const Vec2& p = crowd_.position[i];
     for (const SpeedZone& z : speed_zones_)
-      if (z.deck == crowd_.deck[i] && (p.array() >= z.min.array()).all() && (p.array() <= z.max.array()).all()) {
+      if (z.deck == crowd_.deck[i] && (p.array() >= z.min.array()).all() && (p.array() <= z.max.array()).all() &&
+          (z.outline.empty() || nav::polygon_contains(z.outline, p))) {
         speed_factor_[i] *= z.factor;
         zone_factor_[i] *= z.factor;
         zone_factors_set_ = true;

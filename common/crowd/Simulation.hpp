@@ -69,8 +69,9 @@ enum class EventKind : std::uint8_t { Started, Arrived, MiiStarted, MiiEnded, No
 /// is multiplied by `factor` after the ship's motion effects.
 struct SpeedZone {
   std::uint16_t deck{0};
-  Vec2 min{Vec2::Zero()}, max{Vec2::Zero()};  ///< m, ship frame
+  Vec2 min{Vec2::Zero()}, max{Vec2::Zero()};  ///< m, ship frame; a polygon's bounds
   double factor{1.0};                         ///< (0, 1]
+  std::vector<Vec2> outline;                  ///< a polygon inside the box (m); empty: the box
 };
 
 /// What moves an avatar: a desired velocity (m/s), or a target it walks straight to (m).

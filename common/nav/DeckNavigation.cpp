@@ -10,7 +10,7 @@ DeckGeometry build_deck(std::uint16_t id, double floor_z, const TriangleMesh& me
                         const std::vector<Door>& doors, double field_resolution) {
   std::vector<DoorZone> zones;
   for (const auto& d : doors)
-    if (d.deck == id) zones.push_back({d.name, d.min, d.max});
+    if (d.deck == id) zones.push_back({d.name, d.min, d.max, d.outline});
   return assemble_deck(id, floor_z, NavMesh::build(mesh, params, zones), doors, field_resolution);
 }
 
@@ -23,7 +23,8 @@ DeckGeometry assemble_deck(std::uint16_t id, double floor_z, NavMesh navmesh, co
   for (const auto& d : doors)
     if (d.deck == id && !d.open) {
       g.navmesh.set_door_open(d.name, false);
-      g.walls.set_blocked(d.min, d.max, true);
+      if (d.outline.empty()) g.walls.set_blocked(d.min, d.max, true);
+      else g.walls.set_blocked(d.outline, true);
     }
   return g;
 }
@@ -180,7 +181,8 @@ bool DeckNavigation::set_door_open(const std::string& name, bool open) {
     for (auto& d : decks_)
       if (d.id == door.deck) {
         d.navmesh.set_door_open(name, open);
-        d.walls.set_blocked(door.min, door.max, !open);
+        if (door.outline.empty()) d.walls.set_blocked(door.min, door.max, !open);
+        else d.walls.set_blocked(door.outline, !open);
       }
     return true;
   }

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "common/nav/Polygon.hpp"
+
 namespace velos::nav {
 
 namespace {
@@ -201,7 +203,23 @@ bool DistanceField::walkable(const Vec2& p) const {
 void DistanceField::set_blocked(const Vec2& min, const Vec2& max, bool blocked) {
   if (!min.allFinite() || !max.allFinite() || !(min.array() <= max.array()).all())
     throw std::invalid_argument("DistanceField::set_blocked: min must be <= max and finite");
-  // Cells whose square overlaps the box; a degenerate box still takes the cell it lies in.
+  mark(min, max, {}, blocked);
+}
+
+void DistanceField::set_blocked(std::span<const Vec2> outline, bool blocked) {
+  if (outline.size() < 3) throw std::invalid_argument("DistanceField::set_blocked: an outline of fewer than 3 vertices");
+  Vec2 min = outline[0], max = outline[0];
+  for (const Vec2& p : outline) {
+    if (!p.allFinite()) throw std::invalid_argument("DistanceField::set_blocked: an outline vertex that is not finite");
+    min = min.cwiseMin(p);
+    max = max.cwiseMax(p);
+  }
+  mark(min, max, outline, blocked);
+}
+
+void DistanceField::mark(const Vec2& min, const Vec2& max, std::span<const Vec2> outline, bool blocked) {
+  // Cells whose square overlaps the box (and the outline, if given); a degenerate box still takes
+  // the cell it lies in.
   const auto range = [&](double lo, double hi, double o, int n) {
     const double first = std::floor((lo - o) / resolution_);
     const double last = std::max(first, std::ceil((hi - o) / resolution_) - 1.0);
@@ -213,6 +231,9 @@ void DistanceField::set_blocked(const Vec2& min, const Vec2& max, bool blocked) 
   bool changed = false;
   for (int iy = std::max(y0, 0); iy <= std::min(y1, ny_ - 1); ++iy)
     for (int ix = std::max(x0, 0); ix <= std::min(x1, nx_ - 1); ++ix) {
+      if (!outline.empty() &&
+          !polygon_meets_box(outline, origin_ + Vec2(ix, iy) * resolution_, origin_ + Vec2(ix + 1, iy + 1) * resolution_))
+        continue;
       std::uint8_t& b = blocked_[index(ix, iy)];
       changed = changed || b != static_cast<std::uint8_t>(blocked);
       b = blocked ? 1 : 0;

@@ -44,6 +44,8 @@ class DistanceField {
   /// passes, one for each sign) over the whole grid, O(cells): about 11-26 ms for a 160 m x 26 m
   /// deck at 0.1 m (0.42 M cells). @throws std::invalid_argument unless min <= max, finite.
   void set_blocked(const Vec2& min, const Vec2& max, bool blocked);
+  /// The same for every cell overlapping the simple polygon `outline` (a polygon hazard zone).
+  void set_blocked(std::span<const Vec2> outline, bool blocked);
 
   /// True if the cell containing `p` is walkable (and not blocked).
   bool walkable(const Vec2& p) const;
@@ -56,6 +58,8 @@ class DistanceField {
 
  private:
   void recompute();
+  /// set_blocked's work: the cells overlapping [min, max] and, unless it is empty, `outline`.
+  void mark(const Vec2& min, const Vec2& max, std::span<const Vec2> outline, bool blocked);
   double sample(const Vec2& p) const;  // bilinear signed distance, m
   std::size_t index(int ix, int iy) const {
     return static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) +

@@ -42,7 +42,7 @@ unsigned char door_area(std::size_t index) {
 
 constexpr int kVertsPerPoly = 6;  // Detour's maximum (DT_VERTS_PER_POLYGON)
 // Cache file layout version; part of the cache key, so bumping it invalidates old caches.
-constexpr std::uint32_t kFormatVersion = 1;
+constexpr std::uint32_t kFormatVersion = 2;  // 2: doors carry their outline
 constexpr std::array<char, 8> kMagic{'V', 'E', 'L', 'O', 'S', 'N', 'A', 'V'};
 constexpr std::uint32_t kByteOrderMark = 0x01020304;
 
@@ -110,6 +110,8 @@ void check_doors(std::span<const DoorZone> doors) {
     const DoorZone& d = doors[i];
     if (!(d.min.array() <= d.max.array()).all() || !d.min.allFinite() || !d.max.allFinite())
       throw std::invalid_argument("door '" + d.name + "': min must be <= max and finite");
+    if (!d.outline.empty() && !polygon_convex(d.outline))
+      throw std::invalid_argument("door '" + d.name + "': its outline must be a convex polygon of 3 or more vertices");
     for (std::size_t j = 0; j < i; ++j)
       if (doors[j].name == d.name) throw std::invalid_argument("duplicate door '" + d.name + "'");
   }
@@ -321,6 +323,12 @@ NavMesh NavMesh::build(const TriangleMesh& deck, const NavMeshParams& params,
   const float y_high = cfg.bmax[1] + 1.0f;
   for (std::size_t i = 0; i < doors.size(); ++i) {
     const DoorZone& d = doors[i];
+    if (!d.outline.empty()) {  // Recast's frame: x, up, -y
+      std::vector<float> v;
+      for (const Vec2& p : d.outline) v.insert(v.end(), {static_cast<float>(p.x()), 0.0f, static_cast<float>(-p.y())});
+      rcMarkConvexPolyArea(&ctx, v.data(), static_cast<int>(d.outline.size()), y_low, y_high, door_area(i), *chf);
+      continue;
+    }
     const float bmin[3] = {static_cast<float>(d.min.x()), y_low, static_cast<float>(-d.max.y())};
     const float bmax[3] = {static_cast<float>(d.max.x()), y_high, static_cast<float>(-d.min.y())};
     rcMarkBoxArea(&ctx, bmin, bmax, door_area(i), *chf);
@@ -528,6 +536,12 @@ std::uint64_t NavMesh::cache_key(const TriangleMesh& deck, const NavMeshParams& 
     h.u64(d.name.size());
     h.bytes(d.name.data(), d.name.size());
     for (double v : {d.min.x(), d.min.y(), d.max.x(), d.max.y()}) h.f64(v);
+    if (d.outline.empty()) continue;  // a box's key is as before outlines were
+    h.u64(d.outline.size());
+    for (const Vec2& p : d.outline) {
+      h.f64(p.x());
+      h.f64(p.y());
+    }
   }
   return h.value();
 }
@@ -605,6 +619,11 @@ void NavMesh::save(const std::filesystem::path& file) const {
     w.put(static_cast<std::uint64_t>(d.zone.name.size()));
     w.bytes(d.zone.name.data(), d.zone.name.size());
     for (double v : {d.zone.min.x(), d.zone.min.y(), d.zone.max.x(), d.zone.max.y()}) w.put(v);
+    w.put(static_cast<std::uint64_t>(d.zone.outline.size()));
+    for (const Vec2& p : d.zone.outline) {
+      w.put(p.x());
+      w.put(p.y());
+    }
   }
   w.put(static_cast<std::uint64_t>(tile.dataSize));
   w.bytes(tile.data, static_cast<std::size_t>(tile.dataSize));
@@ -667,6 +686,13 @@ std::optional<NavMesh> NavMesh::load(const std::filesystem::path& file,
     d.min.y() = r.get<double>();
     d.max.x() = r.get<double>();
     d.max.y() = r.get<double>();
+    const auto vertices = r.get<std::uint64_t>();
+    if (!r.ok() || vertices > r.remaining() / 16) return std::nullopt;
+    d.outline.resize(static_cast<std::size_t>(vertices));
+    for (Vec2& p : d.outline) {
+      p.x() = r.get<double>();
+      p.y() = r.get<double>();
+    }
   }
   const auto size = r.get<std::uint64_t>();
   if (!r.ok() || size == 0 || size != r.remaining() ||

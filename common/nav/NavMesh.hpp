@@ -28,11 +28,13 @@ struct NavMeshParams {
   double max_slope_deg{30.0};  ///< deg, steepest walkable floor; steeper triangles are walls.
 };
 
-/// A door on the deck plane: an axis-aligned box in ship x, y (m), over the full height. The
-/// mesh is split at its boundary so that the door's polygons can be closed and opened.
+/// A door on the deck plane: an axis-aligned box in ship x, y (m), or a convex polygon inside it,
+/// over the full height. The mesh is split at its boundary so that the door's polygons can be
+/// closed and opened.
 struct DoorZone {
   std::string name;  ///< unique within a mesh
-  Vec2 min, max;     ///< m, ship frame; min <= max componentwise
+  Vec2 min, max;     ///< m, ship frame; min <= max componentwise; a polygon's bounds
+  std::vector<Vec2> outline;  ///< a convex polygon (m, 3 or more vertices); empty: the box
 };
 
 /// A Detour navigation mesh of one deck, in the ship frame (x forward, y to port, z up; Recast

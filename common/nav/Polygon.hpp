@@ -12,4 +12,17 @@ bool polygon_contains(std::span<const Vec2> outline, const Vec2& p);
 /// Signed area, m^2: positive when counter-clockwise.
 double polygon_area(std::span<const Vec2> outline);
 
+/// True if `outline` (3 or more vertices, either turn) is strictly convex: every turn the same way,
+/// no two vertices the same.
+bool polygon_convex(std::span<const Vec2> outline);
+
+/// True if segment a-b meets the box [min, max] (its edges included).
+bool segment_meets_box(const Vec2& a, const Vec2& b, const Vec2& min, const Vec2& max);
+
+/// True if segment a-b meets the simple polygon `outline`: an end inside it, or an edge crossed.
+bool segment_meets_polygon(std::span<const Vec2> outline, const Vec2& a, const Vec2& b);
+
+/// True if the box [min, max] and the simple polygon `outline` overlap.
+bool polygon_meets_box(std::span<const Vec2> outline, const Vec2& min, const Vec2& max);
+
 }  // namespace velos::nav

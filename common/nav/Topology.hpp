@@ -19,12 +19,14 @@ struct Area {
   std::vector<Vec2> polygon;  ///< m, ship frame
 };
 
-/// A door: a box across a doorway, open or closed at run time.
+/// A door: a box across a doorway, open or closed at run time; or a hazard zone (a box or a convex
+/// polygon, docs/hazards.md), baked into the navigation mesh as a door.
 struct Door {
   std::string name;
   std::uint16_t deck{0};
-  Vec2 min{Vec2::Zero()}, max{Vec2::Zero()};  ///< m, ship frame
+  Vec2 min{Vec2::Zero()}, max{Vec2::Zero()};  ///< m, ship frame; a polygon's bounds
   bool open{true};
+  std::vector<Vec2> outline;  ///< a convex polygon (m); empty: the box
 };
 
 /// A stair between two decks: walked at the stair speeds of the IMO tables.

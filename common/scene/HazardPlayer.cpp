@@ -81,33 +81,10 @@ bool HazardPlayer::avoided(const hazard::ZoneChange& c) const {
   return c.state == ZoneState::Slowed && c.visibility_m < avoid_visibility_m_;
 }
 
-namespace {
-
-bool inside(const HazardZone& z, const Vec2& p) { return (p.array() >= z.min.array()).all() && (p.array() <= z.max.array()).all(); }
-
-// Whether segment a-b meets the box (slabs, Liang-Barsky).
-bool segment_meets(const HazardZone& z, const Vec2& a, const Vec2& b) {
-  double t0 = 0.0, t1 = 1.0;
-  const Vec2 d = b - a;
-  for (int k = 0; k < 2; ++k) {
-    if (std::abs(d[k]) < 1e-12) {
-      if (a[k] < z.min[k] || a[k] > z.max[k]) return false;
-      continue;
-    }
-    double ta = (z.min[k] - a[k]) / d[k], tb = (z.max[k] - a[k]) / d[k];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-    if (t0 > t1) return false;
-  }
-  return true;
-}
-
-}  // namespace
 
 bool HazardPlayer::inside_avoided(std::uint16_t deck, const Vec2& p) const {
   for (std::size_t z = 0; z < zones_.size(); ++z)
-    if (zones_[z].deck == deck && avoided(current_[z]) && inside(zones_[z], p)) return true;
+    if (zones_[z].deck == deck && avoided(current_[z]) && zones_[z].contains(p)) return true;
   return false;
 }
 
@@ -115,7 +92,7 @@ bool HazardPlayer::crosses_avoided(std::uint16_t deck, const std::vector<Vec2>& 
   for (std::size_t z = 0; z < zones_.size(); ++z) {
     if (zones_[z].deck != deck || !avoided(current_[z])) continue;
     for (std::size_t k = 0; k + 1 < leg.size(); ++k)
-      if (segment_meets(zones_[z], leg[k], leg[k + 1])) return true;
+      if (zones_[z].meets(leg[k], leg[k + 1])) return true;
   }
   return false;
 }
@@ -143,8 +120,7 @@ void HazardPlayer::advance(crowd::Simulation& sim) {
     const HazardZone& zone = zones_[z];
     for (std::size_t i = 0; i < cr.size(); ++i)
       if (cr.deck[i] == zone.deck && cr.on_stair[i] == crowd::kNoStair && cr.status[i] != crowd::AgentStatus::Arrived &&
-          cr.status[i] != crowd::AgentStatus::Removed && (cr.position[i].array() >= zone.min.array()).all() &&
-          (cr.position[i].array() <= zone.max.array()).all())
+          cr.status[i] != crowd::AgentStatus::Removed && zone.contains(cr.position[i]))
         ++rec.inside;
     log_.push_back(rec);
     applied.push_back(log_.size() - 1);
@@ -156,7 +132,7 @@ void HazardPlayer::advance(crowd::Simulation& sim) {
     std::vector<crowd::SpeedZone> slow;
     for (std::size_t z = 0; z < zones_.size(); ++z)
       if (current_[z].state == ZoneState::Slowed)
-        slow.push_back({zones_[z].deck, zones_[z].min, zones_[z].max, zone_factor(current_[z])});
+        slow.push_back({zones_[z].deck, zones_[z].min, zones_[z].max, zone_factor(current_[z]), zones_[z].outline});
     sim.set_speed_zones(std::move(slow));
   }
   if (topology) {

@@ -17,6 +17,7 @@
 #include "common/math/Vec.hpp"
 #include "common/nav/DeckMesh.hpp"
 #include "common/nav/NavMesh.hpp"
+#include "common/nav/Polygon.hpp"
 #include "common/nav/Topology.hpp"
 #include "common/ship/WaveSpectrum.hpp"
 
@@ -87,14 +88,28 @@ struct Population {
   Where where, target_where;
 };
 
-/// A box on a deck whose state a hazard time table sets (docs/hazards.md). It is baked into the
-/// navigation mesh as a door (so it can close without a rebuild), and also listed in
-/// topology.doors, open.
+/// A box or a convex polygon on a deck whose state a hazard time table sets (docs/hazards.md). It
+/// is baked into the navigation mesh as a door (so it can close without a rebuild), and also
+/// listed in topology.doors, open.
 struct HazardZone {
   std::string name;
   std::uint16_t deck{0};
-  Vec2 min{Vec2::Zero()}, max{Vec2::Zero()};  ///< m, ship frame
+  Vec2 min{Vec2::Zero()}, max{Vec2::Zero()};  ///< m, ship frame; a polygon's bounds
+  std::vector<Vec2> outline;  ///< a convex polygon, counter-clockwise (m); empty: the box
+  /// Whether `p` (on the zone's deck) is inside it (a box's edges included; a polygon's either way).
+  [[nodiscard]] bool contains(const Vec2& p) const;
+  /// Whether segment a-b (on the zone's deck) meets it.
+  [[nodiscard]] bool meets(const Vec2& a, const Vec2& b) const;
 };
+
+inline bool HazardZone::contains(const Vec2& p) const {
+  if (!(p.array() >= min.array()).all() || !(p.array() <= max.array()).all()) return false;
+  return outline.empty() || nav::polygon_contains(outline, p);
+}
+
+inline bool HazardZone::meets(const Vec2& a, const Vec2& b) const {
+  return outline.empty() ? nav::segment_meets_box(a, b, min, max) : nav::segment_meets_polygon(outline, a, b);
+}
 struct HazardSpec {
   std::vector<HazardZone> zones;
   std::filesystem::path timeline;  ///< the time table, resolved; empty: the zones stay passable

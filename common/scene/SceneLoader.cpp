@@ -1,10 +1,12 @@
 #include "common/scene/SceneLoader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
 #include "common/io/CsvReader.hpp"
+#include "common/nav/Polygon.hpp"
 #include "common/scene/YamlReader.hpp"
 
 namespace velos::scene {
@@ -280,7 +282,7 @@ void read_hazards(const YamlReader& r, const YAML::Node& n, Scene& s) {
   const YAML::Node zones = n["zones"] ? n["zones"] : YAML::Node(YAML::NodeType::Sequence);
   r.expect_sequence(zones, "hazards.zones");
   for (const auto& z : zones) {
-    r.expect_map(z, {"name", "deck", "min", "max"}, "a hazard zone");
+    r.expect_map(z, {"name", "deck", "min", "max", "polygon", "area"}, "a hazard zone");
     HazardZone zone;
     zone.name = r.text(r.child(z, "name", true), "hazard zone name");
     if (zone.name.empty() || zone.name.find_first_of(",\"\r\n") != std::string::npos)
@@ -288,11 +290,42 @@ void read_hazards(const YamlReader& r, const YAML::Node& n, Scene& s) {
              "a name that can be a column of the time table and of the batch's CSV files");
     for (const auto& d : s.topology.doors)
       if (d.name == zone.name) r.fail(z, "hazard zone " + zone.name + " has the name of a door or of another zone", "a name of its own");
-    zone.deck = known_deck(r, s, r.child(z, "deck", true), "hazard zone deck");
-    zone.min = r.point2(r.child(z, "min", true), "hazard zone min");
-    zone.max = r.point2(r.child(z, "max", true), "hazard zone max");
-    if (!(zone.min.array() < zone.max.array()).all()) r.fail(z, "hazard zone " + zone.name + " has min not below max", "min < max in x and y");
-    s.topology.doors.push_back(nav::Door{zone.name, zone.deck, zone.min, zone.max, true});
+    // Its shape: a box (min, max), a convex polygon, or a named area of the topology.
+    const int shapes = (z["min"] || z["max"] ? 1 : 0) + (z["polygon"] ? 1 : 0) + (z["area"] ? 1 : 0);
+    if (shapes != 1)
+      r.fail(z, "hazard zone " + zone.name + (shapes ? " has more than one shape" : " has no shape"),
+             "one of: min and max (a box), polygon: [[x, y], ...] (convex), area: NAME (a convex area of the topology)");
+    if (auto a = z["area"]) {
+      const std::string name = r.text(a, "hazard zone area");
+      const auto it = std::find_if(s.topology.areas.begin(), s.topology.areas.end(), [&](const nav::Area& x) { return x.name == name; });
+      if (it == s.topology.areas.end()) r.fail(a, "no area '" + name + "' in topology.areas", "the name of an area of the scene");
+      if (z["deck"] && known_deck(r, s, z["deck"], "hazard zone deck") != it->deck)
+        r.fail(z["deck"], "hazard zone " + zone.name + " is on another deck than area " + name, "the area's deck, or no deck");
+      zone.deck = it->deck;
+      zone.outline = it->polygon;
+      if (!nav::polygon_convex(zone.outline))
+        r.fail(a, "area " + name + " is not convex", "a convex area (split a concave room into convex zones with polygon:)");
+    } else {
+      zone.deck = known_deck(r, s, r.child(z, "deck", true), "hazard zone deck");
+      if (auto p = z["polygon"]) {
+        zone.outline = polygon(r, p, "hazard zone " + zone.name + " polygon");
+        if (!nav::polygon_convex(zone.outline))
+          r.fail(p, "hazard zone " + zone.name + " polygon is not convex", "a convex polygon (split a concave one into zones)");
+      } else {
+        zone.min = r.point2(r.child(z, "min", true), "hazard zone min");
+        zone.max = r.point2(r.child(z, "max", true), "hazard zone max");
+        if (!(zone.min.array() < zone.max.array()).all()) r.fail(z, "hazard zone " + zone.name + " has min not below max", "min < max in x and y");
+      }
+    }
+    if (!zone.outline.empty()) {
+      if (nav::polygon_area(zone.outline) < 0) std::reverse(zone.outline.begin(), zone.outline.end());
+      zone.min = zone.max = zone.outline[0];
+      for (const Vec2& p : zone.outline) {
+        zone.min = zone.min.cwiseMin(p);
+        zone.max = zone.max.cwiseMax(p);
+      }
+    }
+    s.topology.doors.push_back(nav::Door{zone.name, zone.deck, zone.min, zone.max, true, zone.outline});
     s.hazards.zones.push_back(std::move(zone));
   }
   if (auto v = n["timeline"]) {

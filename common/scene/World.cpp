@@ -21,7 +21,7 @@ namespace {
 nav::NavMesh cached_navmesh(const DeckSpec& d, const nav::TriangleMesh& mesh, const Scene& s) {
   std::vector<nav::DoorZone> zones;
   for (const auto& door : s.topology.doors)
-    if (door.deck == d.id) zones.push_back({door.name, door.min, door.max});
+    if (door.deck == d.id) zones.push_back({door.name, door.min, door.max, door.outline});
   const std::uint64_t key = nav::NavMesh::cache_key(mesh, s.geometry.navmesh, zones);
   // The key is in the name, so scenes that share a mesh with different doors keep a cache each.
   char hex[17];

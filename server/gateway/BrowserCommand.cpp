@@ -105,6 +105,21 @@ BrowserCommand replay(const json& j) {
   return c;
 }
 
+constexpr std::pair<const char*, HazardState> kHazardStates[] = {
+    {"passable", HazardState::HAZARD_PASSABLE}, {"slowed", HazardState::HAZARD_SLOWED}, {"impassable", HazardState::HAZARD_IMPASSABLE}};
+
+// Only what the wire cannot carry is refused here; whether the zone exists and the values suit its
+// state is the server's check (HazardPlayer::check), whose reason the page is told as a notice.
+BrowserCommand hazard(const json& j) {
+  HazardCommand c;
+  c.zone = text(j, "zone", true);
+  c.state = named(kHazardStates, text(j, "state", true), "hazard state");
+  c.speed_factor = number(j, "speed_factor", 0.0, 1.0, 1.0);
+  c.visibility_m = number(j, "visibility_m", 0.0, 1.0e4, 0.0);
+  c.water_depth_m = number(j, "water_depth_m", 0.0, 100.0, 0.0);
+  return c;
+}
+
 BrowserCommand decode(const json& j) {
   if (!j.is_object()) throw Malformed{"not a JSON object"};
   const std::string type = text(j, "type", true);
@@ -114,13 +129,14 @@ BrowserCommand decode(const json& j) {
   if (type == "control") return control(j);
   if (type == "ping") return PingCommand{number(j, "t", -1e300, 1e300, 0.0)};
   if (type == "replay") return replay(j);
+  if (type == "hazard") return hazard(j);
   throw Malformed{"unknown type '" + type.substr(0, 32) + "'"};
 }
 
 }  // namespace
 
 const char* command_type(const BrowserCommand& c) {
-  static constexpr const char* kNames[] = {"move", "go", "crew", "control", "ping", "replay"};
+  static constexpr const char* kNames[] = {"move", "go", "crew", "control", "ping", "replay", "hazard"};
   return kNames[c.index()];
 }
 
@@ -143,7 +159,7 @@ DecodedCommand decode_command(std::string_view text) {
 std::vector<std::string> commands_of(Role role, bool replay) {
   if (replay) return {"replay", "ping"};
   switch (role) {
-    case Role::ROLE_DESIGNER: return {"move", "go", "crew", "control", "ping"};
+    case Role::ROLE_DESIGNER: return {"move", "go", "crew", "control", "hazard", "ping"};
     case Role::ROLE_CREW: return {"move", "go", "crew", "ping"};
     case Role::ROLE_PASSENGER: return {"move", "go", "ping"};
     case Role::ROLE_OBSERVER: break;

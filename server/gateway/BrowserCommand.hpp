@@ -38,9 +38,19 @@ struct ReplayCommand {
   double speed{0};    ///< > 0: play at this speed
 };
 
-using BrowserCommand = std::variant<MoveCommand, GoCommand, CrewCommand, ControlCommand, PingCommand, ReplayCommand>;
+/// A hazard zone's state (designers; docs/hazards.md): the server checks it as a time table's row.
+struct HazardCommand {
+  std::string zone;
+  HazardState state{HazardState::HAZARD_PASSABLE};
+  double speed_factor{1.0};
+  double visibility_m{0.0};   ///< 0: clear air
+  double water_depth_m{0.0};  ///< 0: dry
+};
 
-/// The message's `type` as the protocol names it: "move", "go", "crew", "control", "ping", "replay".
+using BrowserCommand = std::variant<MoveCommand, GoCommand, CrewCommand, ControlCommand, PingCommand, ReplayCommand, HazardCommand>;
+
+/// The message's `type` as the protocol names it: "move", "go", "crew", "control", "ping", "replay",
+/// "hazard".
 const char* command_type(const BrowserCommand& c);
 
 struct DecodedCommand {

@@ -61,6 +61,8 @@ bool BrowserSeat::write(const BrowserCommand& command) {
         else if constexpr (std::is_same_v<T, GoCommand>) return inputs_.go_to(c.x, c.y);
         else if constexpr (std::is_same_v<T, CrewCommand>) return inputs_.crew(c.kind, c.name, c.x0, c.y0, c.x1, c.y1, c.deck);
         else if constexpr (std::is_same_v<T, ControlCommand>) return inputs_.control(c.kind, c.count, c.a, c.b);
+        else if constexpr (std::is_same_v<T, HazardCommand>)
+          return inputs_.hazard(c.zone, c.state, c.speed_factor, c.visibility_m, c.water_depth_m);
         else return true;
       },
       command);

@@ -75,6 +75,12 @@ SceneAssets make_scene_assets(const std::filesystem::path& scene_file, const std
   json doors = json::array();
   for (const auto& d : sc.topology.doors)
     doors.push_back({{"name", d.name}, {"deck", d.deck}, {"min", point(d.min)}, {"max", point(d.max)}, {"open", d.open}});
+  json hazard_zones = json::array();
+  for (const auto& z : sc.hazards.zones) {
+    json outline = json::array();
+    for (const auto& v : z.outline) outline.push_back(point(v));
+    hazard_zones.push_back({{"name", z.name}, {"deck", z.deck}, {"min", point(z.min)}, {"max", point(z.max)}, {"outline", outline}});
+  }
   json areas = json::array();
   for (const auto& a : sc.topology.areas) {
     json polygon = json::array();
@@ -97,6 +103,7 @@ SceneAssets make_scene_assets(const std::filesystem::path& scene_file, const std
                         {"decks", decks},
                         {"bounds", {{"min", {lo.x(), lo.y(), lo.z()}}, {"max", {hi.x(), hi.y(), hi.z()}}}},
                         {"doors", doors},
+                        {"hazard_zones", hazard_zones},
                         {"areas", areas},
                         {"points", points},
                         {"stairs", stairs},

@@ -23,8 +23,15 @@ std::vector<ReportedZone> read_reported_zones(const fs::path& case_dir) {
     std::string field;
     while (std::getline(ss, field, ',')) c.push_back(field);
     if (!line.empty() && line.back() == ',') c.emplace_back();
-    if (c.size() != 8) throw std::runtime_error((case_dir / "hazard_zones.csv").string() + ": a row of " + std::to_string(c.size()) + " fields, not 8");
-    zones.push_back({c[0], static_cast<unsigned>(std::stoul(c[1])), std::stod(c[2]), std::stod(c[3]), std::stod(c[4]), std::stod(c[5]), c[6], c[7]});
+    if (c.size() != 9) throw std::runtime_error((case_dir / "hazard_zones.csv").string() + ": a row of " + std::to_string(c.size()) + " fields, not 9");
+    ReportedZone z{c[0], static_cast<unsigned>(std::stoul(c[1])), std::stod(c[2]), std::stod(c[3]), std::stod(c[4]), std::stod(c[5]), c[6], c[7], {}};
+    std::stringstream vertices(c[8]);
+    std::string vertex;
+    while (std::getline(vertices, vertex, ';')) {
+      std::pair<double, double> p;
+      if (std::sscanf(vertex.c_str(), "%lf %lf", &p.first, &p.second) == 2) z.outline.push_back(p);
+    }
+    zones.push_back(std::move(z));
   }
   return zones;
 }
@@ -41,11 +48,23 @@ std::string gnuplot_zone_objects(const std::vector<ReportedZone>& zones) {
   char b[512];
   for (std::size_t k = 0; k < zones.size(); ++k) {
     const ReportedZone& z = zones[k];
-    std::snprintf(b, sizeof b,
-                  "set object %zu rect from %.3f,%.3f to %.3f,%.3f behind fc rgb '%s' fs transparent solid 0.15 border lc rgb '%s' lw 2\n"
-                  "set label %zu '%s (%s)' at %.3f,%.3f center front font ',9' tc rgb '%s'\n",
-                  k + 1, z.x_min, z.y_min, z.x_max, z.y_max, zone_colour(z.worst_state), zone_colour(z.worst_state), k + 1,
-                  z.name.c_str(), z.worst_state.c_str(), 0.5 * (z.x_min + z.x_max), z.y_max + 0.6, zone_colour(z.worst_state));
+    std::string shape;
+    if (z.outline.empty()) {
+      std::snprintf(b, sizeof b, "rect from %.3f,%.3f to %.3f,%.3f", z.x_min, z.y_min, z.x_max, z.y_max);
+      shape = b;
+    } else {
+      shape = "polygon";
+      for (std::size_t v = 0; v <= z.outline.size(); ++v) {  // closed: back to the first vertex
+        const auto& p = z.outline[v % z.outline.size()];
+        std::snprintf(b, sizeof b, " %s %.3f,%.3f", v ? "to" : "from", p.first, p.second);
+        shape += b;
+      }
+    }
+    const std::string colour = zone_colour(z.worst_state);
+    s += "set object " + std::to_string(k + 1) + " " + shape + " behind fc rgb '" + colour + "' fs transparent solid 0.15 border lc rgb '" +
+         colour + "' lw 2\n";
+    std::snprintf(b, sizeof b, "set label %zu '%s (%s)' at %.3f,%.3f center front font ',9' tc rgb '%s'\n", k + 1, z.name.c_str(),
+                  z.worst_state.c_str(), 0.5 * (z.x_min + z.x_max), z.y_max + 0.6, colour.c_str());
     s += b;
   }
   return s;

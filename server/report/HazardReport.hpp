@@ -18,6 +18,7 @@ struct ReportedZone {
   double x_min{0}, y_min{0}, x_max{0}, y_max{0};
   std::string worst_state;  ///< passable, slowed, avoided or impassable
   std::string unavailable_from;  ///< s, or empty
+  std::vector<std::pair<double, double>> outline;  ///< a polygon zone's vertices (m); empty: the box
 };
 /// The zones of `case_dir`, none if it has no hazard_zones.csv.
 std::vector<ReportedZone> read_reported_zones(const std::filesystem::path& case_dir);

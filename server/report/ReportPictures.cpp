@@ -196,12 +196,31 @@ void draw_hazards(Image& im, render::Renderer& r, const render::DeckModel& model
     const int x0 = static_cast<int>(std::min(a->x(), b->x())), x1 = static_cast<int>(std::ceil(std::max(a->x(), b->x())));
     const int y0 = static_cast<int>(std::min(a->y(), b->y())), y1 = static_cast<int>(std::ceil(std::max(a->y(), b->y())));
     const Rgb colour = hex_colour(zone_colour(z.worst_state));
-    im.fill(x0, y0, x1, y1, colour, 0.55);  // over the door the plan draws for it (green: open at t = 0)
-    for (int w = 0; w < 3; ++w) {  // a 3 px outline
-      im.fill(x0 - w, y0 - w, x1 + w, y0 - w + 1, colour, 1.0);
-      im.fill(x0 - w, y1 + w - 1, x1 + w, y1 + w, colour, 1.0);
-      im.fill(x0 - w, y0 - w, x0 - w + 1, y1 + w, colour, 1.0);
-      im.fill(x1 + w - 1, y0 - w, x1 + w, y1 + w, colour, 1.0);
+    if (z.outline.empty()) {
+      im.fill(x0, y0, x1, y1, colour, 0.8);  // over the door the plan draws for it (green: open at t = 0)
+      for (int w = 0; w < 3; ++w) {  // a 3 px outline
+        im.fill(x0 - w, y0 - w, x1 + w, y0 - w + 1, colour, 1.0);
+        im.fill(x0 - w, y1 + w - 1, x1 + w, y1 + w, colour, 1.0);
+        im.fill(x0 - w, y0 - w, x0 - w + 1, y1 + w, colour, 1.0);
+        im.fill(x1 + w - 1, y0 - w, x1 + w, y1 + w, colour, 1.0);
+      }
+    } else {  // the polygon filled and outlined, pixel by pixel in its bounds
+      std::vector<Vec2> px;
+      for (const auto& [x, y] : z.outline)
+        if (const auto q = project(z.deck, x, y)) px.push_back(*q);
+      if (px.size() != z.outline.size()) continue;
+      for (int y = y0 - 2; y <= y1 + 2; ++y)
+        for (int x = x0 - 2; x <= x1 + 2; ++x) {
+          const Vec2 p(x + 0.5, y + 0.5);
+          double edge = 1e9;
+          for (std::size_t i = 0, j = px.size() - 1; i < px.size(); j = i++) {
+            const Vec2 d = px[i] - px[j];
+            const double t = std::clamp((p - px[j]).dot(d) / std::max(d.squaredNorm(), 1e-12), 0.0, 1.0);
+            edge = std::min(edge, (px[j] + t * d - p).norm());
+          }
+          if (edge < 1.5) im.blend(x, y, colour, 1.0);
+          else if (nav::polygon_contains(px, p)) im.blend(x, y, colour, 0.8);
+        }
     }
     const std::string label = z.name + " (" + z.worst_state +
                               (z.unavailable_from.empty() ? "" : " from " + z.unavailable_from.substr(0, z.unavailable_from.find('.') + 2) + " s") + ")";

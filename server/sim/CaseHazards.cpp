@@ -20,8 +20,14 @@ void write_case_hazards(const fs::path& file, const CaseHazards& h) {
   }
   nlohmann::ordered_json j;
   j["zones"] = nlohmann::ordered_json::array();
-  for (const auto& z : h.zones)
-    j["zones"].push_back({{"name", z.name}, {"deck", z.deck}, {"min", {z.min.x(), z.min.y()}}, {"max", {z.max.x(), z.max.y()}}});
+  for (const auto& z : h.zones) {
+    nlohmann::ordered_json zone = {{"name", z.name}, {"deck", z.deck}, {"min", {z.min.x(), z.min.y()}}, {"max", {z.max.x(), z.max.y()}}};
+    if (!z.outline.empty()) {
+      zone["outline"] = nlohmann::ordered_json::array();
+      for (const Vec2& p : z.outline) zone["outline"].push_back({p.x(), p.y()});
+    }
+    j["zones"].push_back(std::move(zone));
+  }
   j["timeline_rows"] = h.timeline_rows;
   j["flooding"] = h.flooding;
   std::ofstream f(file, std::ios::binary);
@@ -41,6 +47,8 @@ std::optional<CaseHazards> read_case_hazards(const fs::path& file) {
       zone.deck = z.at("deck").get<std::uint16_t>();
       zone.min = Vec2(z.at("min").at(0).get<double>(), z.at("min").at(1).get<double>());
       zone.max = Vec2(z.at("max").at(0).get<double>(), z.at("max").at(1).get<double>());
+      if (z.contains("outline"))
+        for (const auto& p : z.at("outline")) zone.outline.emplace_back(p.at(0).get<double>(), p.at(1).get<double>());
       h.zones.push_back(std::move(zone));
     }
     h.timeline_rows = j.at("timeline_rows").get<std::size_t>();

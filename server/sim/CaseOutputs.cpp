@@ -56,7 +56,7 @@ nlohmann::ordered_json write_hazard_outputs(const fs::path& dir, const CaseHazar
   }
   // Each zone: from when it was unavailable (impassable, or avoided for its smoke), and the worst
   // state it reached, over the runs.
-  auto zones = out_file(dir / "hazard_zones.csv", "zone,deck,x_min_m,y_min_m,x_max_m,y_max_m,worst_state,unavailable_from_s");
+  auto zones = out_file(dir / "hazard_zones.csv", "zone,deck,x_min_m,y_min_m,x_max_m,y_max_m,worst_state,unavailable_from_s,outline_m");
   j["zones"] = nlohmann::ordered_json::array();
   for (const auto& z : hz.zones) {
     static constexpr const char* kWorse[] = {"passable", "slowed", "avoided", "impassable"};
@@ -69,7 +69,9 @@ nlohmann::ordered_json write_hazard_outputs(const fs::path& dir, const CaseHazar
       if (rank >= 2 && !unavailable) unavailable = r.t;
     }
     zones << z.name << ',' << z.deck << ',' << f6(z.min.x()) << ',' << f6(z.min.y()) << ',' << f6(z.max.x()) << ',' << f6(z.max.y()) << ','
-          << kWorse[worst] << ',' << (unavailable ? f6(*unavailable) : "") << '\n';
+          << kWorse[worst] << ',' << (unavailable ? f6(*unavailable) : "") << ',';
+    for (std::size_t k = 0; k < z.outline.size(); ++k) zones << (k ? ";" : "") << f6(z.outline[k].x()) << ' ' << f6(z.outline[k].y());
+    zones << '\n';
     j["zones"].push_back({{"zone", z.name}, {"deck", z.deck}, {"worst_state", kWorse[worst]},
                           {"unavailable_from_s", unavailable ? nlohmann::ordered_json(r6(*unavailable)) : nlohmann::ordered_json()}});
   }

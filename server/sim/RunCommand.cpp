@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/analysis/HazardStats.hpp"
 #include "common/analysis/RunRecord.hpp"
 #include "common/scene/ScenarioRun.hpp"
 #include "common/scene/SceneLoader.hpp"
@@ -75,6 +76,9 @@ int run_once(const RunOptions& o) {
       rows.push_back({{"t_s", h.t}, {"zone", h.zone}, {"state", hazard::to_string(h.state)}, {"speed_factor", h.speed_factor},
                       {"inside", h.inside}, {"rerouted", h.rerouted}, {"cut_off", h.cut_off}});
     j["hazards"] = rows;
+    const analysis::RunHazardCounts persons = analysis::hazard_counts(rec);
+    j["hazard_persons"] = {{"rerouted", persons.rerouted}, {"cut_off", persons.cut_off}, {"cut_off_not_arrived", persons.cut_off_not_arrived}};
+    j["hazard_time_lost_s"] = persons.time_lost;
   }
   // Wall time is the one field that differs between identical runs; the per-agent results
   // (arrivals.csv) stay bit-identical.

@@ -14,6 +14,7 @@
 #include "common/crowd/TiltedWalking.hpp"
 #include "common/hazard/SmokeSpeed.hpp"
 #include "common/hazard/WadingSpeed.hpp"
+#include "common/nav/Polygon.hpp"
 #include "common/scene/ScenarioRun.hpp"
 #include "common/scene/SceneError.hpp"
 #include "common/scene/SceneLoader.hpp"
@@ -194,6 +195,67 @@ TEST(HazardScenes, AFloodingListSlowsEveryoneAsTheStaticHeelDataSays) {
   for (double f : at_10) {
     EXPECT_GE(f, lowest - 1e-9);
     EXPECT_LE(f, highest + 1e-9);
+  }
+}
+
+// A zone given as a convex polygon: a diamond across the forward corridor (its tips 1.6 m off the
+// centreline, past the corridor's 1 m walls). Closed at 3 s, it sends everyone aft as the box does,
+// and nobody is inside it after.
+TEST(HazardScenes, APolygonZoneClosesLikeABoxAndNobodyEntersIt) {
+  const std::vector<Vec2> diamond{{13, 0}, {16, -1.6}, {19, 0}, {16, 1.6}};
+  const Scene sc = load_scene(kScene, "fire", {"hazards.zones=[{name: fwd-corridor, deck: 1, polygon: [[13, 0], [16, -1.6], [19, 0], [16, 1.6]]}]"});
+  ASSERT_EQ(sc.hazards.zones.size(), 1u);
+  EXPECT_EQ(sc.hazards.zones[0].outline.size(), 4u);
+  EXPECT_EQ(sc.hazards.zones[0].min, Vec2(13, -1.6));
+  EXPECT_EQ(sc.hazards.zones[0].max, Vec2(19, 1.6));
+  EXPECT_GT(nav::polygon_area(sc.hazards.zones[0].outline), 0.0) << "kept counter-clockwise";
+  const World world = build_world(sc);
+  scene::Run run = make_run(sc, world, sc.seed);
+  std::size_t rerouted = 0, inside_after = 0, arrived_aft = 0;
+  run_to_end(sc, run, [&](const crowd::Simulation& sim) {
+    const crowd::Crowd& cr = sim.crowd();
+    for (const auto& e : sim.events()) {
+      rerouted += e.kind == crowd::EventKind::Rerouted;
+      if (e.kind == crowd::EventKind::Arrived && cr.position[sim.slot_of(e.agent)].x() < -19.0) ++arrived_aft;
+    }
+    for (std::size_t i = 0; i < cr.size(); ++i)
+      if (sim.time() > 3.0 && cr.status[i] != crowd::AgentStatus::Arrived && nav::polygon_contains(diamond, cr.position[i])) ++inside_after;
+  });
+  EXPECT_EQ(rerouted, 40u);
+  EXPECT_EQ(arrived_aft, 40u);
+  EXPECT_EQ(inside_after, 0u) << "agent-ticks inside the closed diamond";
+  EXPECT_TRUE(run.sim.all_arrived());
+}
+
+// A zone is a box, a convex polygon or a convex area of the scene: anything else is refused with
+// where and what was expected.
+TEST(HazardScenes, ZoneShapesAreCheckedWhenTheSceneLoads) {
+  const Scene by_area = load_scene(kScene, "clear", {"hazards.zones=[{name: lounge-fwd, area: start}]"});
+  ASSERT_EQ(by_area.hazards.zones.size(), 1u);
+  EXPECT_EQ(by_area.hazards.zones[0].deck, 1);
+  EXPECT_EQ(by_area.hazards.zones[0].outline.size(), 4u);
+  EXPECT_EQ(by_area.hazards.zones[0].max, Vec2(6, 5));
+  EXPECT_TRUE(by_area.hazards.zones[0].contains({0, 0}));
+  EXPECT_FALSE(by_area.hazards.zones[0].contains({7, 0}));
+  struct Bad {
+    std::string zones, says;
+  };
+  const std::vector<Bad> bad{
+      {"[{name: z, deck: 1, polygon: [[13, 0], [16, -1.6], [14, 0], [19, 0], [16, 1.6]]}]", "polygon is not convex"},
+      {"[{name: z, deck: 1, polygon: [[13, 0], [16, -1.6]]}]", "fewer than 3 vertices"},
+      {"[{name: z, deck: 1, min: [13, -1], max: [19, 1], polygon: [[13, 0], [16, -1.6], [19, 0]]}]", "more than one shape"},
+      {"[{name: z, deck: 1}]", "has no shape"},
+      {"[{name: z, area: galley}]", "no area 'galley'"},
+      {"[{name: z, deck: 2, area: start}]", "deck"},
+      {"[{name: 'a,b', deck: 1, min: [13, -1], max: [19, 1]}]", "has a comma"},
+  };
+  for (const auto& b : bad) {
+    try {
+      load_scene(kScene, "clear", {"hazards.zones=" + b.zones});
+      ADD_FAILURE() << b.zones << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(b.says), std::string::npos) << b.zones << ": " << e.what();
+    }
   }
 }
 

@@ -16,6 +16,7 @@ set(VELOS_WEB_TESTS
   crew_and_designer_actions
   click_go
   replay
+  designer_hazard
 )
 
 foreach(name IN LISTS VELOS_WEB_TESTS)

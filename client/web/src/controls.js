@@ -1,5 +1,5 @@
 // The buttons a role has, built from welcome.may: crew actions for crew and designers, the
-// session's controls for designers, the camera for everyone. Doors are toggled by clicking them,
+// session's controls and the hazard zones' states for designers, the camera for everyone. Doors are toggled by clicking them,
 // blocked areas lifted by clicking them; guiding a group and blocking an area take deck clicks.
 import { message } from './protocol.js';
 import { CAMERA_MODES } from './camera.js';
@@ -41,6 +41,32 @@ export class Controls {
     this.panel.append(this.cameraSection());
     if (may.has('crew')) this.panel.append(this.crewSection());
     if (may.has('control')) this.panel.append(this.designerSection());
+    if (may.has('hazard') && (this.scene.hazard_zones ?? []).length) this.panel.append(this.hazardSection());
+  }
+
+  /// A hazard zone's state (docs/hazards.md): the server checks the values as a time table's row
+  /// and says why it refuses one. Empty fields: a factor of 1, clear air, a dry deck.
+  hazardSection() {
+    const zone = el('select', { id: 'hazard-zone' });
+    for (const z of this.scene.hazard_zones) zone.append(el('option', { value: z.name, textContent: z.name }));
+    const state = el('select', { id: 'hazard-state' });
+    for (const s of ['passable', 'slowed', 'impassable']) state.append(el('option', { value: s, textContent: s }));
+    const factor = numberInput('hazard-factor', 'speed \u00d7', '', 0.1);
+    const visibility = numberInput('hazard-visibility', 'visibility m', '', 0.5);
+    const water = numberInput('hazard-water', 'water m', '', 0.05);
+    const send = () => {
+      const fields = {};
+      const value = (input) => (input.value === '' ? null : Number(input.value));
+      if (value(factor.input) !== null) fields.speed_factor = value(factor.input);
+      if (value(visibility.input) !== null) fields.visibility_m = value(visibility.input);
+      if (value(water.input) !== null) fields.water_depth_m = value(water.input);
+      this.send(message.hazard(zone.value, state.value, fields));
+    };
+    return el('div', { className: 'section' }, [
+      el('div', { className: 'title', textContent: 'hazard' }),
+      el('div', { className: 'row' }, [zone, state, button('Set', send, 'send-hazard')]),
+      el('div', { className: 'row' }, [factor.row, visibility.row, water.row]),
+    ]);
   }
 
   cameraSection() {

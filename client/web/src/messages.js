@@ -21,6 +21,11 @@ export function messageHandler(parts) {
         parts.doors?.setOpen(e.subject, e.kind === 'door_opened');
         break;
       case 'area_blocked': parts.areas?.block(e.subject, e.detail); break;
+      // A hazard zone is drawn as a door: closed while it is impassable (docs/hazards.md).
+      case 'hazard_changed':
+        state.doorsOpen[e.subject] = !String(e.detail ?? '').startsWith('impassable');
+        parts.doors?.setOpen(e.subject, state.doorsOpen[e.subject]);
+        break;
       case 'area_unblocked': parts.areas?.unblock(e.subject); break;
       case 'mii_started': state.miiCount += 1; break;
       case 'reset': parts.onReset?.(); break;

@@ -65,4 +65,5 @@ export const message = {
   control: (kind, fields = {}) => ({ type: 'control', kind, ...fields }),
   ping: (t) => ({ type: 'ping', t }),
   replay: (action, fields = {}) => ({ type: 'replay', action, ...fields }),
+  hazard: (zone, state, fields = {}) => ({ type: 'hazard', zone, state, ...fields }),
 };

@@ -35,13 +35,25 @@ TEST(BrowserCommand, DecodesEveryTypeWithItsFields) {
   d = decode_command(R"({"type":"replay","action":"seek","t":12.5})");
   ASSERT_TRUE(d.ok);
   EXPECT_DOUBLE_EQ(std::get<ReplayCommand>(d.command).t, 12.5);
+  d = decode_command(R"({"type":"hazard","zone":"fwd-corridor","state":"slowed","visibility_m":2,"water_depth_m":0.3})");
+  ASSERT_TRUE(d.ok) << d.error;
+  const auto& h = std::get<HazardCommand>(d.command);
+  EXPECT_EQ(h.zone, "fwd-corridor");
+  EXPECT_EQ(h.state, HazardState::HAZARD_SLOWED);
+  EXPECT_DOUBLE_EQ(h.speed_factor, 1.0) << "absent: 1";
+  EXPECT_DOUBLE_EQ(h.visibility_m, 2.0);
+  EXPECT_DOUBLE_EQ(h.water_depth_m, 0.3);
+  EXPECT_STREQ(command_type(d.command), "hazard");
 }
 
 TEST(BrowserCommand, RefusesWhatIsMalformedWithAReason) {
   for (const char* bad : {"", "{", "null", "[]", "42", R"({"vx":1})", R"({"type":7})", R"({"type":"teleport"})",
                           R"({"type":"move","vx":1})", R"({"type":"move","vx":"1","vy":0})", R"({"type":"move","vx":1e9,"vy":0})",
                           R"({"type":"crew","action":"sink_ship"})", R"({"type":"control","kind":"reset"})",
-                          R"({"type":"control","kind":"speed","factor":0})", R"({"type":"crew","action":"open_door","name":7})"}) {
+                          R"({"type":"control","kind":"speed","factor":0})", R"({"type":"crew","action":"open_door","name":7})",
+                          R"({"type":"hazard","state":"slowed"})", R"({"type":"hazard","zone":"z","state":"burning"})",
+                          R"({"type":"hazard","zone":"z","state":"slowed","speed_factor":1.5})",
+                          R"({"type":"hazard","zone":"z","state":"slowed","visibility_m":-1})"}) {
     const auto d = decode_command(bad);
     EXPECT_FALSE(d.ok) << bad;
     EXPECT_EQ(d.error.rfind("malformed: ", 0), 0u) << bad << " -> " << d.error;
@@ -67,4 +79,8 @@ TEST(BrowserCommand, EachRoleMaySendOnlyItsOwn) {
   EXPECT_FALSE(role_may(Role::ROLE_DESIGNER, replay)) << "a live session has no timeline";
   EXPECT_TRUE(role_may(Role::ROLE_OBSERVER, replay, true));
   EXPECT_FALSE(role_may(Role::ROLE_DESIGNER, control, true)) << "a recording cannot be changed";
+  const BrowserCommand hazard = HazardCommand{};
+  EXPECT_TRUE(role_may(Role::ROLE_DESIGNER, hazard));
+  EXPECT_FALSE(role_may(Role::ROLE_CREW, hazard)) << "a crew member cannot set a fire";
+  EXPECT_FALSE(role_may(Role::ROLE_DESIGNER, hazard, true));
 }

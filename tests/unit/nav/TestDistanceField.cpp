@@ -107,6 +107,25 @@ TEST(DistanceField, BlockingAndUnblocking) {
   for (std::size_t i = 0; i < pts.size(); ++i) EXPECT_EQ(field.distance(pts[i]), before[i]);
 }
 
+// A polygon hazard zone blocks the cells it overlaps, not the corners of its bounds.
+TEST(DistanceField, BlockingAPolygon) {
+  DistanceField field(Polygons{box(0, 0, 10, 4)});
+  const std::vector<Vec2> diamond{{5, 0.5}, {6.5, 2}, {5, 3.5}, {3.5, 2}};
+  std::vector<double> before;
+  for (const Vec2& p : probes()) before.push_back(field.distance(p));
+  field.set_blocked(diamond, true);
+  EXPECT_EQ(field.distance({5.0, 2.0}), 0.0);
+  EXPECT_FALSE(field.walkable({5.0, 1.0}));
+  EXPECT_FALSE(field.walkable({6.3, 2.0})) << "near a vertex";
+  EXPECT_TRUE(field.walkable({6.2, 3.2})) << "a corner of its bounds, outside it";
+  EXPECT_TRUE(field.walkable({3.7, 0.7}));
+  EXPECT_NEAR(field.distance({6.2, 3.2}), (Vec2(6.2, 3.2) - Vec2(5.75, 2.75)).norm(), 2 * kCell) << "to the edge, not to the box";
+  field.set_blocked(diamond, false);
+  const auto pts = probes();
+  for (std::size_t i = 0; i < pts.size(); ++i) EXPECT_EQ(field.distance(pts[i]), before[i]);
+  EXPECT_THROW(field.set_blocked(std::vector<Vec2>{{1, 1}, {2, 2}}, true), std::invalid_argument);
+}
+
 TEST(DistanceField, ThinBoxStillBlocks) {
   // A door narrower than a cell must still cut the passage.
   DistanceField field(Polygons{box(0, 0, 10, 1)});

@@ -162,6 +162,56 @@ TEST(NavMesh, AvoidedDoorIsRoundedWhileAnotherWayExists) {
   expect_same_path(*straight, *again, 1e-9);
 }
 
+// A polygon door (a hazard zone given as a convex polygon): closed, routes go round it, not round
+// its bounds; its outline survives the cache.
+TEST(NavMesh, PolygonDoorIsBakedAsItsOutline) {
+  // A triangle west of the wall, from past the south edge of the floor, its long edge facing
+  // north-west: (3, -1), (7, -1), (7, 3).
+  DoorZone triangle{"fire", {3.0, -1.0}, {7.0, 3.0}, {{3.0, -1.0}, {7.0, -1.0}, {7.0, 3.0}}};
+  const std::vector<DoorZone> doors{kDoors[0], triangle};
+  NavMesh mesh = NavMesh::build(load_mesh(kDeckFile), NavMeshParams{}, doors);
+  // More than 0.15 m inside it (Recast marks whole cells of 0.1 m, so an edge is off by up to one
+  // diagonal cell, 0.14 m).
+  auto in_triangle = [](const Vec3& p) {
+    constexpr double m = 0.15;
+    return p.x() < 7.0 - m && (p.x() - 4.0 - p.y()) / std::sqrt(2.0) > m;
+  };
+  auto crosses = [&](const std::vector<Vec3>& path) {
+    for (std::size_t i = 1; i < path.size(); ++i)
+      for (int k = 0; k <= 40; ++k)
+        if (in_triangle(path[i - 1] + (path[i] - path[i - 1]) * (k / 40.0))) return true;
+    return false;
+  };
+  const Vec3 a{2.0, 1.5, 0}, b{8.5, 1.5, 0};
+  auto corners = [](const std::vector<Vec3>& path) {
+    std::string s;
+    for (const Vec3& p : path) s += " (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")";
+    return s;
+  };
+  ASSERT_TRUE(mesh.find_path(a, b).has_value());
+  EXPECT_TRUE(crosses(*mesh.find_path(a, b))) << corners(*mesh.find_path(a, b));
+  mesh.set_door_open("fire", false);
+  const auto round = mesh.find_path(a, b);
+  ASSERT_TRUE(round.has_value()) << "round the triangle's north-west edge";
+  EXPECT_FALSE(crosses(*round)) << corners(*round);
+  // The bounds' north-west corner is outside the triangle, and stays walkable.
+  EXPECT_TRUE(mesh.find_path(a, {3.8, 2.2, 0}).has_value());
+
+  const fs::path dir = scratch("polygon-door");
+  mesh.set_door_open("fire", true);
+  mesh.save(dir / "deck.navmesh");
+  const auto key = NavMesh::cache_key(load_mesh(kDeckFile), NavMeshParams{}, doors);
+  auto loaded = NavMesh::load(dir / "deck.navmesh", key);
+  ASSERT_TRUE(loaded.has_value());
+  ASSERT_EQ(loaded->doors().size(), 2u);
+  EXPECT_EQ(loaded->doors()[1].outline.size(), 3u);
+  DoorZone as_box{"fire", {3.0, -1.0}, {7.0, 3.0}, {}};
+  EXPECT_NE(key, NavMesh::cache_key(load_mesh(kDeckFile), NavMeshParams{}, std::vector<DoorZone>{kDoors[0], as_box}))
+      << "an outline is part of the key";
+  DoorZone bent{"bent", {0, 0}, {2, 2}, {{0, 0}, {2, 0}, {1, 1}, {2, 2}, {0, 2}}};
+  EXPECT_THROW(NavMesh::build(load_mesh(kDeckFile), NavMeshParams{}, std::vector<DoorZone>{bent}), std::invalid_argument);
+}
+
 TEST(NavMesh, UnknownDoorThrows) {
   NavMesh mesh = deck();
   EXPECT_THROW(mesh.set_door_open("nope", false), std::invalid_argument);
