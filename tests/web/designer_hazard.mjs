@@ -10,7 +10,7 @@ const hasEvent = (page, kind, what = kind) =>
   waitForPage(page, what, (k) => window.velos.state.events.some((e) => e.kind === k), 15000, kind);
 
 await runWebTest('designer_hazard', async (s) => {
-  const passenger = await s.open({ role: 'passenger', camera: 'top' });
+  const passenger = await s.open({ role: 'passenger', camera: 'top', waitForFrames: false, waitForJoin: true });
   const welcome = (await stateOf(passenger)).welcome;
   assert.ok(!welcome.may.includes('hazard'), `a passenger may send ${welcome.may}`);
   assert.equal(await passenger.$('#send-hazard'), null, 'a passenger has hazard controls');
@@ -18,7 +18,7 @@ await runWebTest('designer_hazard', async (s) => {
   const refused = await waitForPage(passenger, 'a refusal', () => window.velos.state.refused[0], 5000);
   assert.equal(refused.request, 'hazard');
 
-  const designer = await s.open({ role: 'designer', camera: 'top' });
+  const designer = await s.open({ role: 'designer', camera: 'top', waitForFrames: false, waitForJoin: true });
   assert.ok((await stateOf(designer)).welcome.may.includes('hazard'));
   await designer.$eval('#panel', (panel) => (panel.open = true));
   const zones = await designer.$$eval('#hazard-zone option', (os) => os.map((o) => o.value));
