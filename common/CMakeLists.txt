@@ -14,6 +14,7 @@ target_sources(velos_common PRIVATE
   crowd/Simulation.cpp
   crowd/WorkerPool.cpp
   hazard/FdsDevices.cpp
+  hazard/FloodingWater.cpp
   hazard/HazardTimeline.cpp
   nav/DeckNavigation.cpp
   nav/Polygon.cpp

@@ -38,7 +38,7 @@ velos_test(test_common unit
 add_subdirectory(unit/ship)
 include(unit/nav/tests.cmake OPTIONAL)
 include(unit/demographics/tests.cmake OPTIONAL)
-velos_test(test_hazard unit SOURCES unit/hazard/TestHazardTimeline.cpp unit/hazard/TestFdsDevices.cpp LIBS velos_common)
+velos_test(test_hazard unit SOURCES unit/hazard/TestHazardTimeline.cpp unit/hazard/TestFdsDevices.cpp unit/hazard/TestFloodingWater.cpp LIBS velos_common)
 velos_test(test_hazard_scenes integration SOURCES integration/TestHazardScenes.cpp LIBS velos_common)
 velos_test(test_hazard_stats unit SOURCES unit/hazard/TestHazardStats.cpp LIBS velos_sim_host)
 velos_test(test_hazard_batch integration SOURCES integration/TestHazardBatch.cpp LIBS nlohmann_json::nlohmann_json)

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "common/hazard/FloodingWater.hpp"
 #include "common/io/CsvReader.hpp"
 #include "common/nav/Polygon.hpp"
 #include "common/scene/YamlReader.hpp"
@@ -328,11 +329,23 @@ void read_hazards(const YamlReader& r, const YAML::Node& n, Scene& s) {
     s.topology.doors.push_back(nav::Door{zone.name, zone.deck, zone.min, zone.max, true, zone.outline});
     s.hazards.zones.push_back(std::move(zone));
   }
+  std::vector<std::string> names;
+  for (const auto& zone : s.hazards.zones) names.push_back(zone.name);
   if (auto v = n["timeline"]) {
     s.hazards.timeline = r.existing_file(v, "hazards.timeline");
-    std::vector<std::string> names;
-    for (const auto& zone : s.hazards.zones) names.push_back(zone.name);
     s.hazards.changes = hazard::load_timeline(s.hazards.timeline, names);
+  }
+  // The rooms a flooding fills: its water-depth columns become rows of their zones' time table.
+  if (!s.hazards.flooding.empty()) {
+    std::vector<hazard::ZoneChange> water = hazard::flooding_water_rows(s.hazards.flooding, names);
+    for (const auto& w : water)
+      for (const auto& c : s.hazards.changes)
+        if (c.zone == w.zone)
+          throw InputError(s.hazards.flooding.string(), w.line, 0, "zone " + w.zone + " has rows in hazards.timeline too",
+                           "one source per zone: the time table or the flooding's water depths");
+    s.hazards.changes.insert(s.hazards.changes.end(), water.begin(), water.end());
+    std::stable_sort(s.hazards.changes.begin(), s.hazards.changes.end(),
+                     [](const hazard::ZoneChange& a, const hazard::ZoneChange& b) { return a.t < b.t; });
   }
 }
 

@@ -259,6 +259,30 @@ TEST(HazardScenes, ZoneShapesAreCheckedWhenTheSceneLoads) {
   }
 }
 
+// A flooding that fills the forward corridor: 0.3 m of water from the start (everyone in it wades
+// at the law's 0.643), then 1.2 m at 10 s (impassable: whoever is not in it is rerouted aft).
+TEST(HazardScenes, AFloodingFillsARoomThroughItsWaterDepthColumn) {
+  const auto file = std::filesystem::temp_directory_path() / ("velos-flooding-water-" + std::to_string(::getpid()) + ".csv");
+  std::ofstream(file) << "t,heel_deg,trim_deg,water_depth_m:fwd-corridor\n0,0,0,0.3\n10,0,0,1.2\n";
+  const Scene sc = load_scene(kScene, "flooding", {"hazards.flooding=" + file.string()});
+  ASSERT_EQ(sc.hazards.changes.size(), 2u);
+  const World world = build_world(sc);
+  scene::Run run = make_run(sc, world, sc.seed);
+  std::size_t rerouted = 0;
+  run_to_end(sc, run, [&](const crowd::Simulation& sim) {
+    for (const auto& e : sim.events()) rerouted += e.kind == crowd::EventKind::Rerouted;
+  });
+  const auto& log = run.hazards->log();
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_EQ(log[0].state, hazard::ZoneState::Slowed);
+  EXPECT_DOUBLE_EQ(log[0].speed_factor, hazard::WadingSpeedLaw{}.factor(0.3));
+  EXPECT_EQ(log[1].state, hazard::ZoneState::Impassable);
+  EXPECT_DOUBLE_EQ(log[1].t, 10.0);
+  EXPECT_EQ(rerouted, log[1].rerouted);
+  EXPECT_GT(log[1].rerouted, 20u) << "most had not reached the corridor at 10 s";
+  std::filesystem::remove(file);
+}
+
 TEST(HazardScenes, AFloodingFileWithAnAngleOutOfRangeIsRefused) {
   const auto file = std::filesystem::temp_directory_path() / ("velos-flooding-" + std::to_string(::getpid()) + ".csv");
   std::ofstream(file) << "t,heel_deg,trim_deg\n0,0,0\n60,35,0\n";
