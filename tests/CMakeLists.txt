@@ -146,7 +146,7 @@ set_tests_properties(integration.slurm.ShardedBatchEqualsLocal PROPERTIES LABELS
 velos_test(test_render integration SOURCES integration/render/TestRenderPixels.cpp integration/render/TestGoldenImages.cpp
   LIBS velos_render)
 velos_test(test_timeline unit SOURCES unit/render/TestTimeline.cpp unit/render/TestDeckModel.cpp LIBS velos_timeline)
-velos_test(test_capture integration TIMEOUT 300 SOURCES integration/TestCapture.cpp LIBS velos_render SQLite::SQLite3)
+velos_test(test_capture integration TIMEOUT 300 SOURCES integration/TestCapture.cpp LIBS velos_render velos_timeline SQLite::SQLite3)
 add_dependencies(test_capture velos-sim velos-server velos-capture)
 
 # velos-render-bench: frames per second of the renderer and of the whole capture at 1280x720;

@@ -101,7 +101,7 @@ void HazardPlayer::advance(crowd::Simulation& sim) {
   const double now = sim.time() + 0.5 * sim.dt();  // rows due by this tick, whatever the rounding of t
   bool topology = false, speeds = false;
   std::vector<std::size_t> applied;
-  auto apply = [&](const hazard::ZoneChange& c) {
+  auto apply = [&](const hazard::ZoneChange& c, bool from_timeline) {
     const auto z = static_cast<std::size_t>(
         std::find_if(current_.begin(), current_.end(), [&](const hazard::ZoneChange& s) { return s.zone == c.zone; }) - current_.begin());
     const bool was_closed = current_[z].state == ZoneState::Impassable, closed = c.state == ZoneState::Impassable;
@@ -115,7 +115,7 @@ void HazardPlayer::advance(crowd::Simulation& sim) {
     }
     current_[z] = c;
     speeds = true;
-    HazardRecord rec{sim.time(), c.zone, c.state, zone_factor(c), avoided(c), 0, 0, 0};
+    HazardRecord rec{sim.time(), c.zone, c.state, zone_factor(c), avoided(c), from_timeline, 0, 0, 0};
     const crowd::Crowd& cr = sim.crowd();
     const HazardZone& zone = zones_[z];
     for (std::size_t i = 0; i < cr.size(); ++i)
@@ -125,9 +125,9 @@ void HazardPlayer::advance(crowd::Simulation& sim) {
     log_.push_back(rec);
     applied.push_back(log_.size() - 1);
   };
-  for (const auto& c : live_) apply(c);
+  for (const auto& c : live_) apply(c, false);
   live_.clear();
-  while (next_ < changes_.size() && changes_[next_].t <= now) apply(changes_[next_++]);
+  while (next_ < changes_.size() && changes_[next_].t <= now) apply(changes_[next_++], true);
   if (speeds) {
     std::vector<crowd::SpeedZone> slow;
     for (std::size_t z = 0; z < zones_.size(); ++z)

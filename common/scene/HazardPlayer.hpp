@@ -27,6 +27,7 @@ struct HazardRecord {
   hazard::ZoneState state{hazard::ZoneState::Passable};
   double speed_factor{1.0};  ///< what walkers inside get (speed factor x smoke), 0 if impassable
   bool avoided{false};       ///< slowed by smoke thinner than avoid_visibility_m: routes go round it
+  bool from_timeline{true};  ///< a row of the scene's time table; else a live input (set())
   std::size_t inside{0};     ///< people inside the zone then (not arrived)
   std::size_t rerouted{0}, cut_off{0};
 };

@@ -1,5 +1,6 @@
 #include "render/gl/Renderer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -8,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include "common/nav/Polygon.hpp"
 #include "render/gl/BodyMesh.hpp"
 #include "render/gl/Gl.hpp"
 #include "render/scene/Palette.hpp"
@@ -319,9 +321,14 @@ void Renderer::draw(const ViewState& state, const CameraPose& pose) {
     const double z = model_.deck_z.count(d.deck) ? model_.deck_z.at(d.deck) : 0.0;
     const auto& c = open ? palette::kDoorOpen : palette::kDoorClosed;
     const double h = open ? 0.04 : 2.1;
-    g.boxes.push_back({{float(d.min.x()), float(d.min.y()), float(z)},
-                       {float(d.max.x() - d.min.x()), float(d.max.y() - d.min.y()), float(h)},
-                       {c[0], c[1], c[2]}});
+    if (d.outline.empty()) {
+      g.boxes.push_back({{float(d.min.x()), float(d.min.y()), float(z)},
+                         {float(d.max.x() - d.min.x()), float(d.max.y() - d.min.y()), float(h)},
+                         {c[0], c[1], c[2]}});
+      continue;
+    }
+    for (const auto& [lo, size] : door_tiles(i))  // a polygon hazard zone: the tiles inside it
+      g.boxes.push_back({{float(lo.x()), float(lo.y()), float(z)}, {float(size), float(size), float(h)}, {c[0], c[1], c[2]}});
   }
   for (const auto& a : state.blocked) {
     const double z = model_.deck_z.count(a.deck) ? model_.deck_z.at(a.deck) : 0.0;
@@ -366,6 +373,18 @@ Image Renderer::render(const ViewState& state, const CameraPose& pose, bool with
   Image image = from_gl_rgba(context_.pixels(), width(), height());
   if (with_overlay) overlay(image, state);
   return image;
+}
+
+const std::vector<std::pair<Vec2, double>>& Renderer::door_tiles(std::size_t i) {
+  if (door_tiles_.size() < model_.doors.size()) door_tiles_.resize(model_.doors.size());
+  auto& tiles = door_tiles_[i];
+  const auto& d = model_.doors[i];
+  if (!tiles.empty() || d.outline.empty()) return tiles;
+  const double side = std::max({0.05, (d.max.x() - d.min.x()) / 40.0, (d.max.y() - d.min.y()) / 40.0});
+  for (double y = d.min.y(); y < d.max.y(); y += side)
+    for (double x = d.min.x(); x < d.max.x(); x += side)
+      if (nav::polygon_contains(d.outline, Vec2(x + side / 2, y + side / 2))) tiles.emplace_back(Vec2(x, y), side);
+  return tiles;
 }
 
 std::optional<Eigen::Vector2d> Renderer::project(const Vec3& p) const {

@@ -53,6 +53,9 @@ class Renderer {
   /// facets are smaller than a pixel or two at that size.
   [[nodiscard]] double body_pixels(const CameraPose& pose) const;
   static constexpr double kNearBodyPixels = 60.0;
+  /// Door `i`'s outline (a polygon hazard zone) as square tiles (low corner, side m) whose centres
+  /// are inside it, about 40 across its bounds; made once per door.
+  const std::vector<std::pair<Vec2, double>>& door_tiles(std::size_t i);
 
   OffscreenContext context_;
   const DeckModel& model_;
@@ -60,6 +63,7 @@ class Renderer {
   Eigen::Matrix4d ship_view_proj_{Eigen::Matrix4d::Identity()};
   TextPainter hud_text_;
   TextPainter label_text_;
+  std::vector<std::vector<std::pair<Vec2, double>>> door_tiles_;  // by door, empty until drawn
 };
 
 }  // namespace velos::render

@@ -17,6 +17,9 @@ bool apply_event(Timeline& tl, const Event& e, double t) {
     case EventKind::EVENT_MII_STARTED: tl.mii(t); return true;
     case EventKind::EVENT_DOOR_OPENED: tl.door(t, e.subject(), true); return true;
     case EventKind::EVENT_DOOR_CLOSED: tl.door(t, e.subject(), false); return true;
+    case EventKind::EVENT_HAZARD_CHANGED:  // a hazard zone is drawn as a door: closed while impassable
+      tl.door(t, e.subject(), e.detail().rfind("impassable", 0) != 0);
+      return true;
     case EventKind::EVENT_AREA_BLOCKED:
       if (auto a = blocked_area_of(e.detail())) tl.block(t, *a, e.subject(), true);
       return true;

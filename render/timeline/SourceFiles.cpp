@@ -178,6 +178,8 @@ LoadedSource load_run(const fs::path& file, const std::optional<fs::path>& scene
   s = db.prepare("SELECT t, kind FROM events WHERE kind = 'mii_started' ORDER BY tick;");
   while (sqlite3_step(s) == SQLITE_ROW) tl.mii(sqlite3_column_double(s, 0));
   sqlite3_finalize(s);
+  // The scene's hazard zones close and open as its time table says (docs/hazards.md): drawn as doors.
+  for (const auto& c : out.scene.hazards.changes) tl.door(c.t, c.zone, c.state != hazard::ZoneState::Impassable);
   return out;
 }
 

@@ -73,8 +73,11 @@ SceneAssets make_scene_assets(const std::filesystem::path& scene_file, const std
     decks.push_back({{"id", d.id}, {"name", d.name}, {"z", model.deck_z.count(d.id) ? model.deck_z.at(d.id) : d.z}});
   }
   json doors = json::array();
-  for (const auto& d : sc.topology.doors)
-    doors.push_back({{"name", d.name}, {"deck", d.deck}, {"min", point(d.min)}, {"max", point(d.max)}, {"open", d.open}});
+  for (const auto& d : sc.topology.doors) {
+    json outline = json::array();
+    for (const auto& v : d.outline) outline.push_back(point(v));
+    doors.push_back({{"name", d.name}, {"deck", d.deck}, {"min", point(d.min)}, {"max", point(d.max)}, {"open", d.open}, {"outline", outline}});
+  }
   json hazard_zones = json::array();
   for (const auto& z : sc.hazards.zones) {
     json outline = json::array();

@@ -120,6 +120,7 @@ void SessionHost::rebuild_run(std::uint64_t seed) {
   for (const auto& d : scene_.topology.doors)
     if (!is_zone(d.name)) world_.navigation->set_door_open(d.name, d.open);
   run_ = std::move(fresh);
+  hazard_rows_seen_ = 0;
   if (!blocked_.empty()) {  // the blocked areas go too
     blocked_.clear();
     rebuild_navigation();
@@ -559,6 +560,7 @@ bool SessionHost::step() {
   if (!wants_step()) return false;
   if (status_ != SessionStatus::SESSION_RUNNING) --steps_pending_;
   run_->step();
+  collect_hazard_rows();
   collect_simulation_events();
   if (scene::run_finished(scene_, run_->sim)) {
     status_ = SessionStatus::SESSION_FINISHED;
@@ -566,6 +568,23 @@ bool SessionHost::step() {
     info_changed_ = true;
   }
   return true;
+}
+
+void SessionHost::collect_hazard_rows() {
+  // The scene's time-table rows the step applied, as events like a designer's hazard input (whose
+  // event was emitted when it was taken): the page and the recording's pictures draw them.
+  if (!run_->hazards) return;
+  const auto& log = run_->hazards->log();
+  for (; hazard_rows_seen_ < log.size(); ++hazard_rows_seen_) {
+    const scene::HazardRecord& h = log[hazard_rows_seen_];
+    if (!h.from_timeline) continue;
+    std::ostringstream d;
+    d << hazard::to_string(h.state) << " (time table)";
+    if (h.state == hazard::ZoneState::Slowed) d << ", speed factor " << h.speed_factor << (h.avoided ? ", avoided" : "");
+    Event& e = emit(EventKind::EVENT_HAZARD_CHANGED);
+    e.subject(h.zone);
+    e.detail(d.str());
+  }
 }
 
 void SessionHost::collect_simulation_events() {

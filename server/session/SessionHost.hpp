@@ -121,6 +121,8 @@ class SessionHost {
   [[nodiscard]] std::uint32_t take_participant_id();
   [[nodiscard]] SessionTick now() const { return {resets_, run_->sim.tick()}; }
   void rebuild_run(std::uint64_t seed);
+  /// Events for the hazard time-table rows the last step applied.
+  void collect_hazard_rows();
   void spawn_avatar(ParticipantInfo& p);
   struct SeaState {
     double hs{0.0}, tp{0.0}, heading{0.0};  // m, s, rad; zeros when the motion is not from RAOs
@@ -142,6 +144,7 @@ class SessionHost {
   HostOptions options_;
   scene::World world_;
   std::unique_ptr<scene::Run> run_;  // a Simulation does not move: replaced whole on a reset
+  std::size_t hazard_rows_seen_{0};  // of run_->hazards->log(): those collect_hazard_rows() has seen
   std::uint64_t seed_;
   SessionStatus status_;
   double speed_;

@@ -9,6 +9,7 @@
 #include <sqlite3.h>
 
 #include "render/output/Image.hpp"
+#include "render/timeline/SourceFiles.hpp"
 #include "tests/support/DomainIds.hpp"
 #include "tests/support/Process.hpp"
 
@@ -195,3 +196,20 @@ TEST_F(Capture, LiveSessionAndItsRecordingMakeTheSameVideo) {
 }
 
 }  // namespace
+
+// A run's hazard zones are drawn as doors that close as the scene's time table says: in the hazard
+// example's fire, the forward corridor from 3 s.
+TEST(CaptureOfHazards, ARunDrawsItsZoneClosedFromItsTimeTableRow) {
+  const fs::path dir = velos::test::fresh_dir("capture-hazard");
+  const auto r = run_process({VELOS_SIM, "run", std::string(VELOS_SOURCE_DIR) + "/scenes/hazard-fire", "--case", "fire", "--out", (dir / "run").string()},
+                             dir, 120s);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const velos::render::LoadedSource src = velos::render::load_source(dir / "run" / "trajectories.sqlite");
+  std::size_t zone = src.scene.topology.doors.size();
+  for (std::size_t k = 0; k < src.scene.topology.doors.size(); ++k)
+    if (src.scene.topology.doors[k].name == "fwd-corridor") zone = k;
+  ASSERT_LT(zone, src.scene.topology.doors.size());
+  EXPECT_TRUE(src.timeline->at(2.9).doors_open[zone]);
+  EXPECT_FALSE(src.timeline->at(3.0).doors_open[zone]);
+  EXPECT_FALSE(src.timeline->at(30.0).doors_open[zone]);
+}

@@ -1,5 +1,5 @@
 // The scene's doors as the capture draws them: a closed door is a leaf across the doorway, an open
-// one a flat sill. Their state comes from the scene at the start and from door events after.
+// one a flat sill; a hazard zone given as a polygon is drawn as its outline. Their state comes from the scene at the start and from door events after.
 import * as THREE from 'three';
 import { linearColour } from './colours.js';
 import { deckZById } from './deckz.js';
@@ -16,10 +16,15 @@ export class Doors {
     const closedMaterial = new THREE.MeshLambertMaterial({ color: linearColour(scene.palette?.door_closed, [0.55, 0.12, 0.1]) });
     this.materials = { open: openMaterial, closed: closedMaterial };
     for (const d of scene.doors ?? []) {
-      const mesh = new THREE.Mesh(unitBox, closedMaterial);
+      // A hazard zone given as a polygon is its outline extruded, in place (a box: the unit box).
+      const polygon = (d.outline ?? []).length >= 3;
+      const geometry = polygon
+        ? new THREE.ExtrudeGeometry(new THREE.Shape(d.outline.map(([x, y]) => new THREE.Vector2(x, y))), { depth: 1, bevelEnabled: false })
+        : unitBox;
+      const mesh = new THREE.Mesh(geometry, closedMaterial);
       mesh.name = `door ${d.name}`;
       mesh.userData.door = d.name;
-      mesh.userData.extent = { min: d.min, max: d.max, z: deckZById(scene, d.deck) };
+      mesh.userData.extent = { min: d.min, max: d.max, z: deckZById(scene, d.deck), polygon };
       parent.add(mesh);
       this.meshes.set(d.name, mesh);
       this.setOpen(d.name, !!d.open);
@@ -30,9 +35,15 @@ export class Doors {
     const mesh = this.meshes.get(name);
     if (!mesh) return;
     this.open.set(name, open);
-    const { min, max, z } = mesh.userData.extent;
-    mesh.position.set(min[0], min[1], z);
-    mesh.scale.set(max[0] - min[0], max[1] - min[1], open ? SILL_HEIGHT : LEAF_HEIGHT);
+    const { min, max, z, polygon } = mesh.userData.extent;
+    const height = open ? SILL_HEIGHT : LEAF_HEIGHT;
+    if (polygon) {
+      mesh.position.set(0, 0, z);
+      mesh.scale.set(1, 1, height);
+    } else {
+      mesh.position.set(min[0], min[1], z);
+      mesh.scale.set(max[0] - min[0], max[1] - min[1], height);
+    }
     mesh.material = open ? this.materials.open : this.materials.closed;
   }
 

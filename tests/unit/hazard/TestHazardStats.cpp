@@ -31,14 +31,14 @@ std::vector<RunRecord> two_runs() {
   RunRecord a;
   a.seed = 11;
   a.arrivals = {arrival(0, 30.0), arrival(1, 40.0), arrival(2, std::nullopt), arrival(3, 35.0)};
-  a.hazard_rows = {{3.0, "fwd", ZoneState::Impassable, 0.0, false, 2, 1, 1}, {8.0, "aft", ZoneState::Slowed, 0.879, true, 0, 1, 0}};
+  a.hazard_rows = {{3.0, "fwd", ZoneState::Impassable, 0.0, false, true, 2, 1, 1}, {8.0, "aft", ZoneState::Slowed, 0.879, true, true, 0, 1, 0}};
   a.hazard_events = {{1, 3.0, 1, Vec2(2.5, 0.5), false}, {2, 3.0, 1, Vec2(14.2, 0.1), true}, {1, 8.0, 1, Vec2(-3.5, -0.5), false}};
   a.hazard_loss[{1, -4, 0}] = 0.25;
   a.hazard_loss[{1, -5, 0}] = 0.75;
   RunRecord b = a;
   b.seed = 12;
   b.arrivals = {arrival(0, 31.0), arrival(1, 41.0), arrival(2, 45.0), arrival(3, 36.0)};
-  b.hazard_rows = {{3.0, "fwd", ZoneState::Impassable, 0.0, false, 0, 1, 0}, {8.0, "aft", ZoneState::Slowed, 0.879, true, 1, 0, 0}};
+  b.hazard_rows = {{3.0, "fwd", ZoneState::Impassable, 0.0, false, true, 0, 1, 0}, {8.0, "aft", ZoneState::Slowed, 0.879, true, true, 1, 0, 0}};
   b.hazard_events = {{3, 3.0, 1, Vec2(2.7, 0.4), false}};
   b.hazard_loss = {{{1, -4, 0}, 0.5}};
   return {a, b};

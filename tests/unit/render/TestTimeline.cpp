@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "render/timeline/Capture.hpp"
+#include "render/timeline/SessionEvents.hpp"
 #include "render/timeline/Timeline.hpp"
 #include "tests/support/RenderScene.hpp"
 
@@ -75,6 +76,24 @@ TEST_F(TimelineTest, DoorsAreasNamesAndInterruptionsChangeAtTheirTime) {
   EXPECT_FALSE(tl.at(7.5).doors_open[0]) << "a reset starts from the scene again";
   EXPECT_EQ(tl.at(7.5).hud.miis, 0u);
   EXPECT_TRUE(tl.at(7.5).labels.empty());
+}
+
+// A hazard zone is drawn as a door: a session's hazard_changed closes it while it is impassable.
+TEST_F(TimelineTest, AHazardChangeClosesItsZoneWhileImpassable) {
+  Timeline tl(scene_);
+  tl.add(sample(0.0, 1.0f, sample_status::kMoving));
+  tl.add(sample(10.0, 1.0f, sample_status::kMoving));
+  tl.door(0.5, "d1", true);
+  Event e;
+  e.kind(EventKind::EVENT_HAZARD_CHANGED);
+  e.subject("d1");
+  e.detail("impassable (time table)");
+  EXPECT_TRUE(apply_event(tl, e, 3.0));
+  e.detail("slowed, visibility 2 m");
+  EXPECT_TRUE(apply_event(tl, e, 6.0));
+  EXPECT_TRUE(tl.at(2.9).doors_open[0]);
+  EXPECT_FALSE(tl.at(3.0).doors_open[0]);
+  EXPECT_TRUE(tl.at(6.0).doors_open[0]) << "slowed is passable";
 }
 
 TEST_F(TimelineTest, RemovedAgentsAreNotDrawnAndRepeatedSamplesIgnored) {

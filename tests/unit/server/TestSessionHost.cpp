@@ -421,3 +421,22 @@ TEST(SessionHost, CrewBlocksAndUnblocksAnArea) {
   for (int k = 0; k < 600; ++k) h.step();
   EXPECT_GT(max_x_of_group_b(), -6.0);
 }
+
+// The scene's hazard time table in a session (docs/hazards.md): the row that closes the forward
+// corridor at 3 s is an event like a designer's input, and everyone is rerouted.
+TEST(SessionHost, TheHazardTimeTableRowsAreEvents) {
+  HostOptions o;
+  o.seed = 1;
+  SessionHost h(scene::load_scene(VELOS_SOURCE_DIR "/scenes/hazard-fire", "fire"), o);
+  std::vector<Event> events;
+  for (int k = 0; k < 100; ++k) {
+    ASSERT_TRUE(h.step());
+    for (auto& e : h.take_events()) events.push_back(std::move(e));
+  }
+  const auto changed = of_kind(events, EventKind::EVENT_HAZARD_CHANGED);
+  ASSERT_EQ(changed.size(), 1u);
+  EXPECT_EQ(changed[0].subject(), "fwd-corridor");
+  EXPECT_EQ(changed[0].detail(), "impassable (time table)");
+  EXPECT_NEAR(changed[0].sim_time(), 3.0, 0.051);
+  EXPECT_EQ(of_kind(events, EventKind::EVENT_REROUTED).size(), 40u);
+}
