@@ -23,6 +23,7 @@ CaseStats case_stats(const std::vector<RunRecord>& records) {
   for (const auto& r : records) {
     const TravelTimeStats t = travel_time_stats(r.arrivals);
     s.total_times.push_back(t.last_arrival);
+    s.end_times.push_back(t.arrived == t.agents ? t.last_arrival : std::max(t.last_arrival, r.sim_time));
     if (t.arrived == t.agents) ++s.runs_all_arrived;
     std::vector<double> arrival_times;
     for (const auto& a : r.arrivals) {
@@ -68,6 +69,8 @@ CaseStats case_stats(const std::vector<RunRecord>& records) {
   s.total_p50 = percentile(s.total_times, 0.50);
   s.total_p95 = percentile(s.total_times, 0.95);
   s.total_max = *std::max_element(s.total_times.begin(), s.total_times.end());
+  for (double t : s.end_times) s.end_mean += t * inv_runs;
+  s.end_p95 = percentile(s.end_times, 0.95);
   if (!s.travel_times.empty()) {
     double sum = 0.0;
     for (double t : s.travel_times) sum += t;

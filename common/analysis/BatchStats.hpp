@@ -18,6 +18,10 @@ struct CaseStats {
   // Total travel time of a run: its last arrival.
   std::vector<double> total_times;  ///< by run
   double total_mean{0}, total_p50{0}, total_p95{0}, total_max{0};
+  // The same, a run with people still aboard taken at its end (the scene's duration) instead of
+  // its last arrival: a lower bound of what it would have taken (what hazards cost is measured on it).
+  std::vector<double> end_times;  ///< by run
+  double end_mean{0}, end_p95{0};
   // Travel times of all agents of all runs.
   double travel_mean{0}, travel_p50{0}, travel_p95{0}, travel_max{0};
   std::vector<double> travel_times;

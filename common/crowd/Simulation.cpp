@@ -393,6 +393,12 @@ void Simulation::rebuild_neighbours() {
   grid_.rebuild(crowd_.position, on_deck_, crowd_.deck);
 }
 
+void Simulation::set_speed_zones(std::vector<SpeedZone> zones) {
+  for (const SpeedZone& z : zones)
+    if (!(z.factor > 0.0 && z.factor <= 1.0)) throw std::invalid_argument("Simulation: a speed zone's factor must be in (0, 1]");
+  speed_zones_ = std::move(zones);
+}
+
 void Simulation::apply_speed_zones() {
   if (zone_factors_set_) std::fill(zone_factor_.begin(), zone_factor_.end(), 1.0);
   zone_factors_set_ = false;

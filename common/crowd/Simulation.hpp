@@ -107,8 +107,9 @@ class Simulation {
   void set_navigation(const Navigation* navigation);
   /// The ship's motion from now on (a new sea state or heading), read from the current time.
   void set_motion(std::shared_ptr<const ship::MotionSource> motion);
-  /// The zones that slow walkers from the next tick on (replacing the last set).
-  void set_speed_zones(std::vector<SpeedZone> zones) { speed_zones_ = std::move(zones); }
+  /// The zones that slow walkers from the next tick on (replacing the last set). Throws
+  /// std::invalid_argument for a factor outside (0, 1].
+  void set_speed_zones(std::vector<SpeedZone> zones);
   /// An event about agent `id` that a layer above the step decided between ticks: it is among
   /// the events of the next step, with that step's tick.
   void record_event(std::uint32_t id, EventKind kind) { pending_events_.push_back({tick_, id, kind}); }

@@ -39,6 +39,9 @@ std::vector<ZoneChange> flooding_water_rows(const std::filesystem::path& floodin
     if (std::find(zones.begin(), zones.end(), zone) == zones.end())
       throw scene::InputError(flooding.string(), header_line, column_of(header, k), "no hazard zone '" + zone + "' for column " + names[k],
                               zones.empty() ? "hazards.zones in the scene" : "water_depth_m:ZONE for a zone of hazards.zones");
+    if (std::find(columns.begin(), columns.end(), names[k]) != columns.end())
+      throw scene::InputError(flooding.string(), header_line, column_of(header, k), "column " + names[k] + " twice",
+                              "one water_depth_m:ZONE column per zone");
     columns.push_back(names[k]);
     zone_of.push_back(zone);
   }

@@ -51,6 +51,28 @@ bool polygon_convex(std::span<const Vec2> outline) {
   return std::abs(std::abs(turned) - 2.0 * std::numbers::pi) < 1e-6;
 }
 
+std::vector<Vec2> simplified_outline(std::span<const Vec2> outline) {
+  std::vector<Vec2> v(outline.begin(), outline.end());
+  bool changed = true;
+  while (changed && v.size() >= 3) {
+    changed = false;
+    for (std::size_t i = 0; i < v.size() && v.size() >= 3; ++i) {
+      const Vec2& prev = v[(i + v.size() - 1) % v.size()];
+      const Vec2& next = v[(i + 1) % v.size()];
+      const Vec2 a = v[i] - prev, b = next - v[i];
+      const double scale = a.norm() * b.norm();
+      const bool repeated = a.norm() <= 1e-12 * std::max(1.0, v[i].norm());
+      const bool in_line = !repeated && std::abs(a.x() * b.y() - a.y() * b.x()) <= 1e-9 * scale && a.dot(b) > 0.0;
+      if (repeated || in_line) {
+        v.erase(v.begin() + static_cast<std::ptrdiff_t>(i));
+        changed = true;
+        break;
+      }
+    }
+  }
+  return v;
+}
+
 bool segment_meets_box(const Vec2& a, const Vec2& b, const Vec2& min, const Vec2& max) {
   double t0 = 0.0, t1 = 1.0;  // Liang-Barsky: clip the segment to each slab
   const Vec2 d = b - a;

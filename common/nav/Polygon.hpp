@@ -1,5 +1,6 @@
 #pragma once
 #include <span>
+#include <vector>
 
 #include "common/math/Vec.hpp"
 
@@ -15,6 +16,11 @@ double polygon_area(std::span<const Vec2> outline);
 /// True if `outline` (3 or more vertices, either turn) is strictly convex: every turn the same way,
 /// no two vertices the same.
 bool polygon_convex(std::span<const Vec2> outline);
+
+/// `outline` without repeated vertices (the first given again at the end, say) and without
+/// vertices in line with their neighbours (to 1e-9 of the edges' lengths): how an author's polygon
+/// is checked for convexity and baked.
+std::vector<Vec2> simplified_outline(std::span<const Vec2> outline);
 
 /// True if segment a-b meets the box [min, max] (its edges included).
 bool segment_meets_box(const Vec2& a, const Vec2& b, const Vec2& min, const Vec2& max);

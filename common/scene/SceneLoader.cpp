@@ -286,7 +286,7 @@ void read_hazards(const YamlReader& r, const YAML::Node& n, Scene& s) {
     r.expect_map(z, {"name", "deck", "min", "max", "polygon", "area"}, "a hazard zone");
     HazardZone zone;
     zone.name = r.text(r.child(z, "name", true), "hazard zone name");
-    if (zone.name.empty() || zone.name.find_first_of(",\"\r\n") != std::string::npos)
+    if (zone.name.empty() || zone.name.find_first_of(",\"'\r\n") != std::string::npos)
       r.fail(z["name"], "hazard zone name '" + zone.name + "' is empty or has a comma, a quote or a line break",
              "a name that can be a column of the time table and of the batch's CSV files");
     for (const auto& d : s.topology.doors)
@@ -304,14 +304,10 @@ void read_hazards(const YamlReader& r, const YAML::Node& n, Scene& s) {
         r.fail(z["deck"], "hazard zone " + zone.name + " is on another deck than area " + name, "the area's deck, or no deck");
       zone.deck = it->deck;
       zone.outline = it->polygon;
-      if (!nav::polygon_convex(zone.outline))
-        r.fail(a, "area " + name + " is not convex", "a convex area (split a concave room into convex zones with polygon:)");
     } else {
       zone.deck = known_deck(r, s, r.child(z, "deck", true), "hazard zone deck");
       if (auto p = z["polygon"]) {
         zone.outline = polygon(r, p, "hazard zone " + zone.name + " polygon");
-        if (!nav::polygon_convex(zone.outline))
-          r.fail(p, "hazard zone " + zone.name + " polygon is not convex", "a convex polygon (split a concave one into zones)");
       } else {
         zone.min = r.point2(r.child(z, "min", true), "hazard zone min");
         zone.max = r.point2(r.child(z, "max", true), "hazard zone max");
@@ -319,6 +315,12 @@ void read_hazards(const YamlReader& r, const YAML::Node& n, Scene& s) {
       }
     }
     if (!zone.outline.empty()) {
+      // Checked for convexity once repeated and in-line vertices are gone (an area's outline may
+      // have a vertex in the middle of an edge, or close on its first vertex).
+      zone.outline = nav::simplified_outline(zone.outline);
+      if (!nav::polygon_convex(zone.outline))
+        r.fail(z, "hazard zone " + zone.name + (z["area"] ? "'s area is not convex" : "'s polygon is not convex"),
+               "a convex polygon (split a concave one into convex zones)");
       if (nav::polygon_area(zone.outline) < 0) std::reverse(zone.outline.begin(), zone.outline.end());
       zone.min = zone.max = zone.outline[0];
       for (const Vec2& p : zone.outline) {

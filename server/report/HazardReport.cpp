@@ -1,6 +1,8 @@
 #include "server/report/HazardReport.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -17,19 +19,32 @@ std::vector<ReportedZone> read_reported_zones(const fs::path& case_dir) {
   std::ifstream f(case_dir / "hazard_zones.csv");
   std::string line;
   std::getline(f, line);
+  int line_no = 1;
   while (std::getline(f, line)) {
     std::vector<std::string> c;
     std::stringstream ss(line);
     std::string field;
     while (std::getline(ss, field, ',')) c.push_back(field);
     if (!line.empty() && line.back() == ',') c.emplace_back();
-    if (c.size() != 9) throw std::runtime_error((case_dir / "hazard_zones.csv").string() + ": a row of " + std::to_string(c.size()) + " fields, not 9");
-    ReportedZone z{c[0], static_cast<unsigned>(std::stoul(c[1])), std::stod(c[2]), std::stod(c[3]), std::stod(c[4]), std::stod(c[5]), c[6], c[7], {}};
+    ++line_no;
+    const std::string where = (case_dir / "hazard_zones.csv").string() + ":" + std::to_string(line_no);
+    if (c.size() != 9) throw std::runtime_error(where + ": a row of " + std::to_string(c.size()) + " fields, not 9");
+    auto number = [&](const std::string& s) {
+      char* end = nullptr;
+      const double v = std::strtod(s.c_str(), &end);
+      if (s.empty() || *end || !std::isfinite(v)) throw std::runtime_error(where + ": '" + s + "' is not a number");
+      return v;
+    };
+    const double deck = number(c[1]);
+    if (deck < 0 || deck > 65535 || deck != std::floor(deck)) throw std::runtime_error(where + ": '" + c[1] + "' is not a deck id");
+    ReportedZone z{c[0], static_cast<unsigned>(deck), number(c[2]), number(c[3]), number(c[4]), number(c[5]), c[6], c[7], {}};
     std::stringstream vertices(c[8]);
     std::string vertex;
     while (std::getline(vertices, vertex, ';')) {
-      std::pair<double, double> p;
-      if (std::sscanf(vertex.c_str(), "%lf %lf", &p.first, &p.second) == 2) z.outline.push_back(p);
+      std::stringstream xy(vertex);
+      std::string x, y, rest;
+      if (!(xy >> x >> y) || (xy >> rest)) throw std::runtime_error(where + ": outline vertex '" + vertex + "' is not 'x y'");
+      z.outline.emplace_back(number(x), number(y));
     }
     zones.push_back(std::move(z));
   }
@@ -63,7 +78,7 @@ std::string gnuplot_zone_objects(const std::vector<ReportedZone>& zones) {
     const std::string colour = zone_colour(z.worst_state);
     s += "set object " + std::to_string(k + 1) + " " + shape + " behind fc rgb '" + colour + "' fs transparent solid 0.15 border lc rgb '" +
          colour + "' lw 2\n";
-    std::snprintf(b, sizeof b, "set label %zu '%s (%s)' at %.3f,%.3f center front font ',9' tc rgb '%s'\n", k + 1, z.name.c_str(),
+    std::snprintf(b, sizeof b, "set label %zu '%s (%s)' at %.3f,%.3f center front noenhanced font ',9' tc rgb '%s'\n", k + 1, z.name.c_str(),
                   z.worst_state.c_str(), 0.5 * (z.x_min + z.x_max), z.y_max + 0.6, colour.c_str());
     s += b;
   }
@@ -135,7 +150,9 @@ std::string hazard_section(const nlohmann::json& summary, const std::vector<std:
     if (hz.contains("cost")) {
       const auto& k = hz["cost"];
       char b[96];
-      std::snprintf(b, sizeof b, "%+.1f (x%.2f)", k["total_travel_time_mean_s"].get<double>(), k["total_travel_time_mean_ratio"].get<double>());
+      const auto& ratio = k["total_travel_time_mean_ratio"];
+      std::snprintf(b, sizeof b, "%s%+.1f (x%s)", k.value("lower_bound", false) ? "at least " : "", k["total_travel_time_mean_s"].get<double>(),
+                    ratio.is_null() ? "-" : std::to_string(ratio.get<double>()).substr(0, 4).c_str());
       cost = b;
       std::snprintf(b, sizeof b, "%+.1f", k["total_travel_time_p95_s"].get<double>());
       p95 = b;

@@ -273,6 +273,8 @@ int merge_batches(const std::vector<fs::path>& shards, const fs::path& out) {
     write_raw_records(out / "raw" / name, ordered);
     if (fs::exists(shards.front() / "raw" / name / "hazards.json"))
       fs::copy_file(shards.front() / "raw" / name / "hazards.json", out / "raw" / name / "hazards.json", fs::copy_options::overwrite_existing);
+    else
+      fs::remove(out / "raw" / name / "hazards.json");
   }
   nlohmann::ordered_json meta = batch_json(first["scene"].get<std::string>(), first.value("scene_file", std::string()),
                                            first.value("overrides", nlohmann::json::array()), cases,

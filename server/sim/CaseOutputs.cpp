@@ -94,11 +94,14 @@ nlohmann::ordered_json write_hazard_outputs(const fs::path& dir, const CaseHazar
   j["timeline_rows"] = hz.timeline_rows;
   j["flooding"] = hz.flooding;
   if (baseline && hz.any()) {
+    // On the runs' ends: a run with people left aboard counts its whole duration (a lower bound).
     j["cost"] = {{"against", baseline_name},
-                 {"total_travel_time_mean_s", r6(s.total_mean - baseline->total_mean)},
-                 {"total_travel_time_mean_ratio", baseline->total_mean > 0 ? r6(s.total_mean / baseline->total_mean) : 0.0},
-                 {"total_travel_time_p95_s", r6(s.total_p95 - baseline->total_p95)},
+                 {"total_travel_time_mean_s", r6(s.end_mean - baseline->end_mean)},
+                 {"total_travel_time_mean_ratio",
+                  baseline->end_mean > 0 ? nlohmann::ordered_json(r6(s.end_mean / baseline->end_mean)) : nlohmann::ordered_json()},
+                 {"total_travel_time_p95_s", r6(s.end_p95 - baseline->end_p95)},
                  {"travel_time_mean_s", r6(s.travel_mean - baseline->travel_mean)},
+                 {"lower_bound", s.runs_all_arrived < s.runs || baseline->runs_all_arrived < baseline->runs},
                  {"runs_all_arrived", s.runs_all_arrived},
                  {"baseline_runs_all_arrived", baseline->runs_all_arrived}};
   }
@@ -175,6 +178,9 @@ void write_case_outputs(const fs::path& out, const std::string& scene, const std
     j["arrival_spread_10_90_s"] = r6(t90 - t10);
     j["mii"] = {{"total", s.mii_total}, {"per_run", r6(s.mii_per_run)}};
     j["time_lost_per_agent_s"] = r6(s.time_lost_per_agent);
+    if (!loaded[ci].hazards)  // an earlier batch's hazard files in this folder go
+      for (const char* f : {"hazard_rows.csv", "hazard_zones.csv", "hazard_runs.csv", "hazard_loss_map.csv", "hazard_event_map.csv"})
+        fs::remove(dir / f);
     if (loaded[ci].hazards)
       j["hazards"] = write_hazard_outputs(dir, *loaded[ci].hazards, s, baseline && baseline != &loaded[ci] ? &baseline->stats : nullptr,
                                           baseline ? baseline->name : std::string());
@@ -208,14 +214,15 @@ void print_case_summaries(const fs::path& out, const std::vector<std::string>& c
       const auto& h = j["hazards"];
       std::string cost = "no case without hazards to compare with";
       if (h.contains("cost")) {
-        char b[160];
-        std::snprintf(b, sizeof b, "%+.1f s mean total travel time (x%.2f) against %s", h["cost"]["total_travel_time_mean_s"].get<double>(),
-                      h["cost"]["total_travel_time_mean_ratio"].get<double>(), h["cost"]["against"].get<std::string>().c_str());
+        const auto& k = h["cost"];
+        char b[200];
+        std::snprintf(b, sizeof b, "%s%+.1f s mean total travel time (x%s) against %s", k["lower_bound"].get<bool>() ? "at least " : "",
+                      k["total_travel_time_mean_s"].get<double>(),
+                      k["total_travel_time_mean_ratio"].is_null() ? "-" : std::to_string(k["total_travel_time_mean_ratio"].get<double>()).substr(0, 4).c_str(),
+                      k["against"].get<std::string>().c_str());
         cost = b;
       } else if (!h["timeline_rows"].get<std::size_t>() && !h["flooding"].get<bool>()) {
         cost = "no hazard happens";
-      } else if (all.contains("hazard_baseline") && !all["hazard_baseline"].is_null()) {
-        cost = "its own baseline";
       }
       std::printf("  %-12s hazards: %s; %.1f rerouted, %.1f cut off per run (%.1f never arrived)\n", "", cost.c_str(),
                   h["persons_rerouted_per_run"]["mean"].get<double>(), h["persons_cut_off_per_run"]["mean"].get<double>(),

@@ -182,8 +182,11 @@ std::vector<IndexedRun> read_raw_records(const fs::path& dir) {
     const std::string& kind = hz_events.rows[i][6];
     if (kind != "rerouted" && kind != "cut_off")
       throw std::runtime_error(hz_events.file.string() + ":" + std::to_string(hz_events.lines[i]) + ": '" + kind + "' is not rerouted or cut_off");
-    record(hz_events, i).hazard_events.push_back({static_cast<std::uint32_t>(count(hz_events, i, 1)), num(hz_events, i, 2),
-                                                  static_cast<std::uint16_t>(count(hz_events, i, 3)),
+    const std::size_t agent = count(hz_events, i, 1), deck = count(hz_events, i, 3);
+    if (agent > 0xffffffffu || deck > 0xffffu)
+      throw std::runtime_error(hz_events.file.string() + ":" + std::to_string(hz_events.lines[i]) + ": agent or deck out of range");
+    record(hz_events, i).hazard_events.push_back({static_cast<std::uint32_t>(agent), num(hz_events, i, 2),
+                                                  static_cast<std::uint16_t>(deck),
                                                   Vec2(num(hz_events, i, 4), num(hz_events, i, 5)), kind == "cut_off"});
   }
   const Rows hz_loss = optional_rows("hazard_loss.csv", 5);

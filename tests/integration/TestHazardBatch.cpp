@@ -119,6 +119,11 @@ TEST(HazardBatch, TheSummaryAndTheReportSayWhatTheHazardsDidAndCost) {
   EXPECT_EQ(trapped["persons_cut_off_not_arrived_per_run"]["mean"], 40.0);
   EXPECT_EQ(trapped["persons_rerouted_per_run"]["max"], 0);
   EXPECT_EQ(trapped["cost"]["runs_all_arrived"], 0);
+  // Its runs end at the scene's 60 s with everyone aboard: the cost is at least 60 s less clear's
+  // mean, a lower bound, never the negative difference of last arrivals (there are none).
+  EXPECT_TRUE(trapped["cost"]["lower_bound"].get<bool>());
+  EXPECT_NEAR(trapped["cost"]["total_travel_time_mean_s"].get<double>(), 60.0 - clear["total_travel_time_s"]["mean"].get<double>(), 0.06);
+  EXPECT_FALSE(fire["cost"]["lower_bound"].get<bool>());
   for (const auto& z : trapped["zones"]) EXPECT_DOUBLE_EQ(z["unavailable_from_s"].get<double>(), 3.0) << z["zone"];
   std::ifstream runs(dir / "full" / "trapped" / "hazard_runs.csv");
   std::string line;
@@ -138,6 +143,7 @@ TEST(HazardBatch, TheSummaryAndTheReportSayWhatTheHazardsDidAndCost) {
   ASSERT_NE(html.find("<h2>Hazards</h2>"), std::string::npos);
   EXPECT_NE(html.find("fwd-corridor at 3.0 s (impassable)"), std::string::npos);
   EXPECT_NE(html.find("runs with people left aboard"), std::string::npos) << "the trapped case's cost is flagged";
+  EXPECT_NE(html.find("at least +"), std::string::npos);
   EXPECT_NE(html.find("Case fire: the time table as applied"), std::string::npos);
   const fs::path pictures = dir / "full" / "report";
   for (const char* c : {"fire", "trapped"}) {

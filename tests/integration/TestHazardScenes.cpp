@@ -237,6 +237,9 @@ TEST(HazardScenes, ZoneShapesAreCheckedWhenTheSceneLoads) {
   EXPECT_EQ(by_area.hazards.zones[0].max, Vec2(6, 5));
   EXPECT_TRUE(by_area.hazards.zones[0].contains({0, 0}));
   EXPECT_FALSE(by_area.hazards.zones[0].contains({7, 0}));
+  // Closed on its first vertex, with a vertex in the middle of an edge: the same square.
+  const Scene closed = load_scene(kScene, "clear", {"hazards.zones=[{name: z, deck: 1, polygon: [[13, -1], [16, -1], [19, -1], [19, 1], [13, 1], [13, -1]]}]"});
+  EXPECT_EQ(closed.hazards.zones[0].outline.size(), 4u);
   struct Bad {
     std::string zones, says;
   };

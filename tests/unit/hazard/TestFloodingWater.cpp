@@ -55,6 +55,7 @@ TEST(FloodingWater, MistakesAreNamedWithTheirPlace) {
       {"t,heel_deg,trim_deg,water_depth_m:galley\n0,0,0,0.1\n", 1, "no hazard zone 'galley'"},
       {"t,heel_deg,trim_deg,water_depth_m:corridor\n0,0,0,0.1\n30,0,0,-0.2\n", 3, "a negative water depth"},
       {"t,heel_deg,trim_deg,water_depth_m:corridor\n0,0,0,deep\n", 2, "deep"},
+      {"t,heel_deg,trim_deg,water_depth_m:corridor,water_depth_m:corridor\n0,0,0,0.1,0.2\n", 1, "twice"},
   };
   for (const auto& c : cases) {
     try {

@@ -24,6 +24,17 @@ TEST(Polygon, ConvexMeansEveryTurnOneWayOnce) {
   EXPECT_FALSE(polygon_convex(std::vector<Vec2>{{0, 1}, {0.588, -0.809}, {-0.951, 0.309}, {0.951, 0.309}, {-0.588, -0.809}}));
 }
 
+TEST(Polygon, SimplifiedOutlinesDropRepeatsAndInLineVertices) {
+  const std::vector<Vec2> square{{0, 0}, {1, 0}, {2, 0}, {2, 2}, {2, 2}, {0, 2}, {0, 0}};
+  const auto s = simplified_outline(square);
+  ASSERT_EQ(s.size(), 4u);
+  EXPECT_TRUE(polygon_convex(s));
+  EXPECT_DOUBLE_EQ(polygon_area(s), 4.0);
+  EXPECT_EQ(simplified_outline(kDiamond).size(), 4u) << "nothing to drop";
+  // A spike (a vertex that turns straight back) is not in line: it stays, and is not convex.
+  EXPECT_FALSE(polygon_convex(simplified_outline(std::vector<Vec2>{{0, 0}, {2, 0}, {3, 0}, {2, 0}, {2, 2}})));
+}
+
 TEST(Polygon, SegmentsMeetTheDiamondWhereTheyShould) {
   EXPECT_TRUE(segment_meets_polygon(kDiamond, {-3, 0}, {3, 0})) << "across";
   EXPECT_TRUE(segment_meets_polygon(kDiamond, {0.1, 0.1}, {0.2, 0.2})) << "inside";
