@@ -150,9 +150,9 @@ std::string hazard_section(const nlohmann::json& summary, const std::vector<std:
     if (hz.contains("cost")) {
       const auto& k = hz["cost"];
       char b[96];
-      const auto& ratio = k["total_travel_time_mean_ratio"];
-      std::snprintf(b, sizeof b, "%s%+.1f (x%s)", k.value("lower_bound", false) ? "at least " : "", k["total_travel_time_mean_s"].get<double>(),
-                    ratio.is_null() ? "-" : std::to_string(ratio.get<double>()).substr(0, 4).c_str());
+      char ratio[32] = "-";
+      if (!k["total_travel_time_mean_ratio"].is_null()) std::snprintf(ratio, sizeof ratio, "%.2f", k["total_travel_time_mean_ratio"].get<double>());
+      std::snprintf(b, sizeof b, "%s%+.1f (x%s)", k.value("lower_bound", false) ? "at least " : "", k["total_travel_time_mean_s"].get<double>(), ratio);
       cost = b;
       std::snprintf(b, sizeof b, "%+.1f", k["total_travel_time_p95_s"].get<double>());
       p95 = b;

@@ -215,11 +215,10 @@ void print_case_summaries(const fs::path& out, const std::vector<std::string>& c
       std::string cost = "no case without hazards to compare with";
       if (h.contains("cost")) {
         const auto& k = h["cost"];
-        char b[200];
+        char ratio[32] = "-", b[200];
+        if (!k["total_travel_time_mean_ratio"].is_null()) std::snprintf(ratio, sizeof ratio, "%.2f", k["total_travel_time_mean_ratio"].get<double>());
         std::snprintf(b, sizeof b, "%s%+.1f s mean total travel time (x%s) against %s", k["lower_bound"].get<bool>() ? "at least " : "",
-                      k["total_travel_time_mean_s"].get<double>(),
-                      k["total_travel_time_mean_ratio"].is_null() ? "-" : std::to_string(k["total_travel_time_mean_ratio"].get<double>()).substr(0, 4).c_str(),
-                      k["against"].get<std::string>().c_str());
+                      k["total_travel_time_mean_s"].get<double>(), ratio, k["against"].get<std::string>().c_str());
         cost = b;
       } else if (!h["timeline_rows"].get<std::size_t>() && !h["flooding"].get<bool>()) {
         cost = "no hazard happens";
