@@ -14,15 +14,9 @@
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 using velos::test::run_process;
+using velos::test::slurp;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 void replace_once(std::string& s, const std::string& from, const std::string& to) {
   const auto at = s.find(from);
