@@ -249,7 +249,7 @@ TEST(HazardScenes, ZoneShapesAreCheckedWhenTheSceneLoads) {
       {"[{name: z, deck: 1, min: [13, -1], max: [19, 1], polygon: [[13, 0], [16, -1.6], [19, 0]]}]", "more than one shape"},
       {"[{name: z, deck: 1}]", "has no shape"},
       {"[{name: z, area: galley}]", "no area 'galley'"},
-      {"[{name: z, deck: 2, area: start}]", "deck"},
+      {"[{name: z, deck: 2, area: start}]", "deck 2 is not a deck of the geometry"},
       {"[{name: 'a,b', deck: 1, min: [13, -1], max: [19, 1]}]", "has a comma"},
   };
   for (const auto& b : bad) {
